@@ -1,0 +1,213 @@
+//! Bubble merging, paper §3.2.2.
+//!
+//! Two bubbles touch when |p₁ − p₂| ≤ r₁ + r₂. Touching pairs are found with
+//! the [`SpatialHash`] (or, as the naive reference, by testing all pairs);
+//! chains of touching bubbles (A–B, B–C) form one group through union-find
+//! and merge in the same step. Each group is folded pairwise in increasing
+//! `id` order into its smallest-id member, so the result depends neither on
+//! storage order nor on the thread count. Per fold of bubble B into A:
+//!
+//! - s = s_A + s_B (vapour is conserved to the quantum);
+//! - p = (s_A p_A + s_B p_B)/s (PAPER: §3.2.2);
+//! - v = (s_A v_A + s_B v_B)/s + k_merge ((s_B p_A + s_A p_B)/s − p): the
+//!   momentum-weighted velocity plus a kick towards the smaller bubble.
+//!   DEVIATION: the paper adds positions to velocities; this is the
+//!   dimensionally sound reading of its text, see docs/model.md#merge-velocity;
+//! - temperature size-weighted, age the older, free if either part was free.
+
+use crate::bubbles::{Bubbles, Motion, BUBBLES_PER_TASK};
+use crate::hash::SpatialHash;
+use crate::maths;
+use crate::view::{ATTACHED, FREE};
+
+/// How touching pairs are found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum MergeMethod {
+    /// Uniform-grid spatial hash: O(n) (the default).
+    #[default]
+    Hash,
+    /// Every pair: O(n²), the naive reference.
+    AllPairs,
+}
+
+/// Smallest hash cube [m], so that a scene of tiny bubbles cannot ask for
+/// billions of cubes per metre.
+const MIN_CELL: f32 = 1e-5;
+
+/// Merging state and reusable buffers.
+#[derive(Clone, Debug, Default)]
+pub struct Merger {
+    hash: SpatialHash,
+    /// 1 where a bubble touches some bubble of higher index.
+    flags: Vec<u8>,
+    /// Touching pairs (i, j), i < j, sorted.
+    pairs: Vec<(u32, u32)>,
+    /// Union-find parents, valid for indices in `pairs` only.
+    parent: Vec<u32>,
+    /// (root id, id, index) of every bubble in some pair.
+    members: Vec<(u32, u32, u32)>,
+}
+
+/// Whether bubbles i and j touch: |p_i − p_j| ≤ r_i + r_j.
+#[inline]
+pub fn touching(b: &Bubbles, i: usize, j: usize) -> bool {
+    let dx = b.x[i] - b.x[j];
+    let dy = b.y[i] - b.y[j];
+    let dz = b.z[i] - b.z[j];
+    let rr = b.radius[i] + b.radius[j];
+    dx * dx + dy * dy + dz * dz <= rr * rr
+}
+
+impl Merger {
+    /// Finds all touching pairs (i < j), sorted, with `method`.
+    pub fn find_pairs(&mut self, b: &Bubbles, method: MergeMethod) -> &[(u32, u32)] {
+        self.pairs.clear();
+        let n = b.len();
+        match method {
+            MergeMethod::AllPairs => {
+                for i in 0..n {
+                    for j in i + 1..n {
+                        if touching(b, i, j) {
+                            self.pairs.push((i as u32, j as u32));
+                        }
+                    }
+                }
+            }
+            MergeMethod::Hash => {
+                let cell = (2.0 * b.max_radius()).max(MIN_CELL);
+                self.hash.build(&b.x, &b.y, &b.z, cell);
+                self.flags.clear();
+                self.flags.resize(n, 0);
+                let hash = &self.hash;
+                // Pass 1 (parallel): which bubbles touch a later one.
+                crate::par::for_chunks_mut(&mut self.flags, BUBBLES_PER_TASK, |c, flags| {
+                    let base = c * BUBBLES_PER_TASK;
+                    for (k, f) in flags.iter_mut().enumerate() {
+                        let i = base + k;
+                        *f = hash.any_near(i, |j| j > i && touching(b, i, j)) as u8;
+                    }
+                });
+                // Pass 2 (serial, few bubbles): list their pairs.
+                for i in 0..n {
+                    if self.flags[i] == 0 {
+                        continue;
+                    }
+                    let start = self.pairs.len();
+                    let pairs = &mut self.pairs;
+                    hash.any_near(i, |j| {
+                        if j > i && touching(b, i, j) {
+                            pairs.push((i as u32, j as u32));
+                        }
+                        false
+                    });
+                    self.pairs[start..].sort_unstable();
+                }
+            }
+        }
+        &self.pairs
+    }
+
+    /// Merges every group of touching bubbles (found with `method`) into its
+    /// smallest-id member and marks the others in `b.kill`. Returns the
+    /// number of bubbles absorbed (each one merge event).
+    pub fn merge(&mut self, b: &mut Bubbles, m: &Motion, k_merge: f32, method: MergeMethod) -> usize {
+        self.find_pairs(b, method);
+        if self.pairs.is_empty() {
+            return 0;
+        }
+        if self.parent.len() < b.len() {
+            self.parent.resize(b.len(), 0);
+        }
+        for &(i, j) in &self.pairs {
+            self.parent[i as usize] = i;
+            self.parent[j as usize] = j;
+        }
+        for k in 0..self.pairs.len() {
+            let (i, j) = self.pairs[k];
+            let (ri, rj) = (self.find(i), self.find(j));
+            if ri != rj {
+                // Union by smallest id, so the root is the group's first id.
+                if b.id[ri as usize] < b.id[rj as usize] {
+                    self.parent[rj as usize] = ri;
+                } else {
+                    self.parent[ri as usize] = rj;
+                }
+            }
+        }
+        self.members.clear();
+        for k in 0..self.pairs.len() {
+            for e in [self.pairs[k].0, self.pairs[k].1] {
+                if b.kill[e as usize] == 0 {
+                    b.kill[e as usize] = 2; // "listed", reset below
+                    let root = self.find(e);
+                    self.members.push((b.id[root as usize], b.id[e as usize], e));
+                }
+            }
+        }
+        self.members.sort_unstable();
+        let mut absorbed = 0;
+        let mut g = 0;
+        while g < self.members.len() {
+            let root = self.members[g].2 as usize;
+            b.kill[root] = 0;
+            let mut k = g + 1;
+            while k < self.members.len() && self.members[k].0 == self.members[g].0 {
+                let other = self.members[k].2 as usize;
+                fold(b, root, other, k_merge);
+                b.kill[other] = 1;
+                absorbed += 1;
+                k += 1;
+            }
+            b.cbrt_size[root] = maths::cbrt(b.size[root] as f32);
+            b.radius[root] = m.radius(b.y[root], b.cbrt_size[root]);
+            g = k;
+        }
+        absorbed
+    }
+
+    fn find(&mut self, mut i: u32) -> u32 {
+        while self.parent[i as usize] != i {
+            let p = self.parent[i as usize];
+            self.parent[i as usize] = self.parent[p as usize];
+            i = p;
+        }
+        i
+    }
+}
+
+/// Folds bubble `o` into bubble `a` (paper §3.2.2 with the velocity reading
+/// of docs/model.md#merge-velocity).
+fn fold(b: &mut Bubbles, a: usize, o: usize, k_merge: f32) {
+    let (sa, so) = (b.size[a] as f32, b.size[o] as f32);
+    let s = sa + so;
+    let inv = 1.0 / s;
+    let pa = [b.x[a], b.y[a], b.z[a]];
+    let po = [b.x[o], b.y[o], b.z[o]];
+    let va = [b.vx[a], b.vy[a], b.vz[a]];
+    let vo = [b.vx[o], b.vy[o], b.vz[o]];
+    let mut p = [0.0f32; 3];
+    let mut v = [0.0f32; 3];
+    for k in 0..3 {
+        // PAPER: §3.2.2, p(B_m) = (p1 s1 + p2 s2)/(s1 + s2).
+        p[k] = (pa[k] * sa + po[k] * so) * inv;
+        // The point weighted towards the smaller bubble, minus p: the kick.
+        let toward_smaller = (pa[k] * so + po[k] * sa) * inv;
+        v[k] = (va[k] * sa + vo[k] * so) * inv + k_merge * (toward_smaller - p[k]);
+    }
+    let phase = if b.phase[a] == FREE || b.phase[o] == FREE { FREE } else { ATTACHED };
+    if phase == ATTACHED {
+        p[1] = 0.0;
+        v[1] = 0.0;
+    }
+    b.x[a] = p[0];
+    b.y[a] = p[1];
+    b.z[a] = p[2];
+    b.vx[a] = v[0];
+    b.vy[a] = v[1];
+    b.vz[a] = v[2];
+    b.temp[a] = (b.temp[a] * sa + b.temp[o] * so) * inv;
+    b.age[a] = b.age[a].max(b.age[o]);
+    b.phase[a] = phase;
+    // PAPER: §3.2.2, s(B_m) = s1 + s2.
+    b.size[a] += b.size[o];
+}

@@ -1,0 +1,1 @@
+//! Wall reflection by the method of images. PLACEHOLDER: being written.

@@ -1,0 +1,389 @@
+//! The simulation: owns every part of the model and orders the phases of a
+//! step. Front ends read the results through the views of [`crate::view`].
+//!
+//! One [`Simulation::step`] advances exactly `dt`:
+//! 1. floor: heat, generate bubbles at cells ≥ t_boil, diffuse (§3.1);
+//! 2. merge touching bubbles, floor and rising alike (§3.2.2);
+//! 3. detach bubbles over s_detach, rise, walls, pop at the surface (§3.2.1,
+//!    §3.2.3); each pop launches a wave (§4.1);
+//! 4. age and retire waves, then sum rings and images on the surface grid
+//!    (§4.1) and add the bubbles' bumps (§4.2);
+//! 5. B-spline up-sampling with normals (§4.3).
+
+use crate::bspline::Upsampler;
+use crate::bubbles::{Bubbles, Motion};
+use crate::floor::FloorGrid;
+pub use crate::merge::MergeMethod;
+use crate::merge::Merger;
+use crate::rng::Pcg32;
+use crate::scene::{Scene, SceneError};
+use crate::stats::{Phase, StepStats, Stopwatch, Totals};
+use crate::surface::{self, Grid};
+use crate::view::{BubblesView, FloorView, SurfaceView, WavesView, ATTACHED, FREE};
+pub use crate::waves::WaveMethod;
+use crate::waves::{self, Waves};
+
+/// Algorithm choices that do not change the model, only how it is computed
+/// (the naive references exist to check and to time the fast paths).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Methods {
+    /// How touching bubbles are found.
+    pub merge: MergeMethod,
+    /// How rings are summed on the surface.
+    pub waves: WaveMethod,
+    /// Whether to compute the up-sampled surface every step.
+    pub upsample: bool,
+    /// Whether to compute its normals too.
+    pub normals: bool,
+}
+
+impl Default for Methods {
+    fn default() -> Self {
+        Methods { merge: MergeMethod::Hash, waves: WaveMethod::Annulus, upsample: true, normals: true }
+    }
+}
+
+/// RNG stream of the initial floor noise.
+const STREAM_FLOOR: u64 = 1;
+/// RNG stream of the bubble generation points.
+const STREAM_GENERATION: u64 = 2;
+
+/// A running boiling-water simulation.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    scene: Scene,
+    methods: Methods,
+    rng: Pcg32,
+    floor: FloorGrid,
+    bubbles: Bubbles,
+    merger: Merger,
+    waves: Waves,
+    grid: Grid,
+    heights: Vec<f32>,
+    upsampler: Upsampler,
+    fine_grid: Grid,
+    fine: Vec<f32>,
+    normals: Vec<f32>,
+    next_id: u32,
+    time: f64,
+    stats: StepStats,
+    totals: Totals,
+}
+
+impl Simulation {
+    /// Validates `scene` and builds its initial state (floor at T_initial
+    /// plus noise, no bubbles, still water).
+    pub fn new(scene: Scene) -> Result<Simulation, SceneError> {
+        scene.validate()?;
+        let mut floor_rng = Pcg32::new(scene.seed, STREAM_FLOOR);
+        let floor = FloorGrid::new(&scene, &mut floor_rng);
+        let s = &scene.surface;
+        let grid = Grid {
+            nx: s.nx as usize,
+            nz: s.nz as usize,
+            dx: scene.container.width / s.nx as f32,
+            dz: scene.container.length / s.nz as f32,
+        };
+        let upsampler = Upsampler::new(grid, s.upsample as usize);
+        let fine_grid = upsampler.fine_grid(grid);
+        let fine_n = fine_grid.nx * fine_grid.nz;
+        let mut sim = Simulation {
+            methods: Methods::default(),
+            rng: Pcg32::new(scene.seed, STREAM_GENERATION),
+            floor,
+            bubbles: Bubbles::with_capacity(scene.bubbles.cap as usize),
+            merger: Merger::default(),
+            waves: Waves::default(),
+            grid,
+            heights: vec![0.0; grid.nx * grid.nz],
+            upsampler,
+            fine_grid,
+            fine: vec![0.0; fine_n],
+            normals: vec![0.0; 3 * fine_n],
+            next_id: 0,
+            time: 0.0,
+            stats: StepStats::default(),
+            totals: Totals::default(),
+            scene,
+        };
+        sim.refresh_surface();
+        sim.stats.floor_t = sim.floor.min_mean_max();
+        Ok(sim)
+    }
+
+    /// The scene being simulated.
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// The algorithm choices in use.
+    pub fn methods(&self) -> Methods {
+        self.methods
+    }
+
+    /// Switches algorithms (e.g. to the naive references); the model and its
+    /// results stay the same.
+    pub fn set_methods(&mut self, methods: Methods) {
+        self.methods = methods;
+        self.refresh_surface();
+    }
+
+    /// Replaces the scene's parameters without resetting the state. Allowed
+    /// when the container, the grids and the seed are unchanged; otherwise
+    /// the error names the key that needs a new simulation.
+    pub fn set_scene(&mut self, scene: Scene) -> Result<(), SceneError> {
+        scene.validate()?;
+        let old = &self.scene;
+        let mut fixed = Vec::new();
+        if scene.container != old.container {
+            fixed.push("container");
+        }
+        if (scene.floor.nx, scene.floor.nz) != (old.floor.nx, old.floor.nz) {
+            fixed.push("floor.nx/floor.nz");
+        }
+        let (s, o) = (&scene.surface, &old.surface);
+        if (s.nx, s.nz, s.upsample) != (o.nx, o.nz, o.upsample) {
+            fixed.push("surface.nx/surface.nz/surface.upsample");
+        }
+        if !fixed.is_empty() {
+            return Err(SceneError {
+                problems: fixed
+                    .into_iter()
+                    .map(|k| format!("{k} cannot change while running; build a new simulation"))
+                    .collect(),
+            });
+        }
+        let sources_changed = scene.heat_sources != old.heat_sources
+            || scene.floor.areal_heat_capacity != old.floor.areal_heat_capacity;
+        self.scene = scene;
+        if sources_changed {
+            self.floor.set_sources(&self.scene);
+        }
+        Ok(())
+    }
+
+    /// Simulated time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The last step's statistics.
+    pub fn stats(&self) -> &StepStats {
+        &self.stats
+    }
+
+    /// Counters over the whole run.
+    pub fn totals(&self) -> &Totals {
+        &self.totals
+    }
+
+    /// The floor grid's temperatures.
+    pub fn floor(&self) -> FloorView<'_> {
+        FloorView {
+            nx: self.floor.nx,
+            nz: self.floor.nz,
+            dx: self.floor.dx,
+            dz: self.floor.dz,
+            temperature: &self.floor.t,
+        }
+    }
+
+    /// Heating rate [°C/s] of every floor cell, in the floor's layout.
+    pub fn heating_rates(&self) -> &[f32] {
+        self.floor.heating_rates()
+    }
+
+    /// The live bubbles.
+    pub fn bubbles(&self) -> BubblesView<'_> {
+        self.bubbles.view()
+    }
+
+    /// The live waves.
+    pub fn waves(&self) -> WavesView<'_> {
+        self.waves.view()
+    }
+
+    /// The coarse surface grid (the paper's SH, 80 × 80 by default).
+    pub fn surface(&self) -> SurfaceView<'_> {
+        SurfaceView {
+            nx: self.grid.nx,
+            nz: self.grid.nz,
+            dx: self.grid.dx,
+            dz: self.grid.dz,
+            heights: &self.heights,
+            normals: None,
+        }
+    }
+
+    /// The B-spline surface (400 × 400 by default) with its normals. Stale
+    /// if up-sampling (or normals) are switched off in [`Methods`].
+    pub fn fine_surface(&self) -> SurfaceView<'_> {
+        SurfaceView {
+            nx: self.fine_grid.nx,
+            nz: self.fine_grid.nz,
+            dx: self.fine_grid.dx,
+            dz: self.fine_grid.dz,
+            heights: &self.fine,
+            normals: Some(&self.normals),
+        }
+    }
+
+    /// Drops a pebble at (x, z) [m]: launches a wave as a popping bubble of
+    /// `size` quanta would. Returns false (and launches nothing) outside the
+    /// container, for size 0, or when the wave cap is reached.
+    pub fn drop_pebble(&mut self, x: f32, z: f32, size: u32) -> bool {
+        let c = &self.scene.container;
+        if !(x >= 0.0 && x <= c.width && z >= 0.0 && z <= c.length) || size == 0 {
+            return false;
+        }
+        self.launch_wave(x, z, size)
+    }
+
+    /// Adds a free bubble of `size` quanta at `p` [m] (for scripted shots
+    /// and benchmarks). Its vapour counts as injected. Returns false outside
+    /// the water, for size 0, or at the bubble cap.
+    pub fn add_bubble(&mut self, p: [f32; 3], size: u32) -> bool {
+        let c = &self.scene.container;
+        let inside = p[0] >= 0.0
+            && p[0] <= c.width
+            && p[1] >= 0.0
+            && p[1] < c.water_depth
+            && p[2] >= 0.0
+            && p[2] <= c.length;
+        if !inside || size == 0 || self.bubbles.len() >= self.scene.bubbles.cap as usize {
+            return false;
+        }
+        let m = Motion::new(&self.scene);
+        let t = self.scene.floor.t_boil;
+        self.bubbles.push(&m, p, size, t, FREE, self.next_id);
+        self.next_id = self.next_id.wrapping_add(1);
+        self.totals.injected_quanta += size as u64;
+        self.totals.alive_quanta += size as u64;
+        true
+    }
+
+    fn launch_wave(&mut self, x: f32, z: f32, size: u32) -> bool {
+        if self.waves.len() >= self.scene.waves.cap as usize {
+            self.totals.skipped_waves += 1;
+            return false;
+        }
+        self.waves.spawn(x, z, size, &self.scene.waves);
+        self.totals.waves_launched += 1;
+        true
+    }
+
+    /// Advances the simulation by exactly `dt`.
+    pub fn step(&mut self) {
+        let mut clock = Stopwatch::start();
+        let mut st = StepStats::default();
+        let dt = self.scene.time.dt;
+        let m = Motion::new(&self.scene);
+
+        // 1. Floor (§3.1, §3.2.1).
+        let f = &self.scene.floor;
+        self.floor.heat_and_find_boiling(dt, f.t_initial, f.loss_rate, f.t_boil);
+        let room = (self.scene.bubbles.cap as usize).saturating_sub(self.bubbles.len());
+        let spawned = self.floor.generated.len().min(room);
+        for k in 0..spawned {
+            let cell = self.floor.generated[k] as usize;
+            let (ix, iz) = (cell % self.floor.nx, cell / self.floor.nx);
+            let x = (ix as f32 + self.rng.next_f32()) * self.floor.dx;
+            let z = (iz as f32 + self.rng.next_f32()) * self.floor.dz;
+            let temp = self.floor.heated()[cell];
+            self.bubbles.push(&m, [x, 0.0, z], 1, temp, ATTACHED, self.next_id);
+            self.next_id = self.next_id.wrapping_add(1);
+        }
+        st.generated = spawned;
+        st.skipped = self.floor.generated.len() - spawned;
+        self.floor.diffuse_and_cool(f.a as usize, f.t_gen, |k| k < spawned);
+        self.totals.generated_quanta += spawned as u64;
+        self.totals.alive_quanta += spawned as u64;
+        self.totals.skipped_generations += st.skipped as u64;
+        st.phase_seconds[Phase::Floor as usize] = clock.lap();
+
+        // 2. Merge (§3.2.2).
+        st.merges = self.merger.merge(&mut self.bubbles, &m, self.scene.bubbles.k_merge, self.methods.merge);
+        self.totals.merges += st.merges as u64;
+        st.phase_seconds[Phase::Merge as usize] = clock.lap();
+
+        // 3. Detach, rise, pop (§3.2.1, §3.2.3).
+        st.detached = self.bubbles.detach(self.scene.bubbles.s_detach);
+        self.bubbles.integrate(&m);
+        self.waves.advance(dt, &self.scene.waves, &self.scene.container);
+        let h_c = self.scene.container.water_depth;
+        let mut popped_quanta = 0u64;
+        let (waves, wave_params, totals) = (&mut self.waves, &self.scene.waves, &mut self.totals);
+        st.popped = self.bubbles.pop(h_c, |b, i| {
+            popped_quanta += b.size[i] as u64;
+            // PAPER: §4.1, a popping bubble launches a wave of its size.
+            if waves.len() < wave_params.cap as usize {
+                waves.spawn(b.x[i], b.z[i], b.size[i], wave_params);
+                totals.waves_launched += 1;
+            } else {
+                totals.skipped_waves += 1;
+            }
+        });
+        self.bubbles.compact();
+        self.totals.popped_quanta += popped_quanta;
+        self.totals.alive_quanta -= popped_quanta;
+        self.totals.popped_bubbles += st.popped as u64;
+        st.phase_seconds[Phase::Move as usize] = clock.lap();
+
+        // 4, 5. Surface (§4).
+        self.surface_phases(&mut st, &mut clock);
+
+        self.time += dt as f64;
+        self.totals.steps += 1;
+        st.time = self.time;
+        for &ph in &self.bubbles.phase {
+            if ph == FREE {
+                st.bubbles_free += 1;
+            } else {
+                st.bubbles_attached += 1;
+            }
+        }
+        st.waves = self.waves.len();
+        st.floor_t = self.floor.min_mean_max();
+        st.surface = min_max(&self.heights);
+        self.stats = st;
+    }
+
+    fn surface_phases(&mut self, st: &mut StepStats, clock: &mut Stopwatch) {
+        self.heights.fill(0.0);
+        let order = self.scene.waves.reflection_order;
+        waves::accumulate(
+            &self.waves,
+            &self.scene.container,
+            order,
+            &self.grid,
+            self.methods.waves,
+            &mut self.heights,
+        );
+        st.phase_seconds[Phase::Waves as usize] = clock.lap();
+        surface::accumulate_bubbles(
+            &self.bubbles.view(),
+            self.scene.container.water_depth,
+            &self.scene.surface,
+            &self.grid,
+            &mut self.heights,
+        );
+        st.phase_seconds[Phase::Bumps as usize] = clock.lap();
+        if self.methods.upsample {
+            let normals = if self.methods.normals { Some(&mut self.normals[..]) } else { None };
+            self.upsampler.run(&self.heights, self.grid, &mut self.fine, normals);
+        }
+        st.phase_seconds[Phase::Spline as usize] = clock.lap();
+    }
+
+    /// Recomputes the surface from the current waves and bubbles (after a
+    /// change of methods, or at start).
+    fn refresh_surface(&mut self) {
+        let mut st = StepStats::default();
+        let mut clock = Stopwatch::start();
+        self.surface_phases(&mut st, &mut clock);
+    }
+}
+
+fn min_max(v: &[f32]) -> (f32, f32) {
+    v.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), &x| (lo.min(x), hi.max(x)))
+}
