@@ -1,5 +1,21 @@
-//! Ring-wave particles (paper §4.1). PLACEHOLDER: being written.
-use crate::surface::Grid;
+//! Ring-wave particles (paper §4.1).
+//!
+//! A popping bubble of size s [quanta] launches a wave centred on its
+//! (x, z) [m]. At age τ [s] (born at τ₀ > 0 so that ∛(s/τ) is finite) it is
+//! a ring of radius `R = c_w τ` [m], height `h = k_h ∛(s/τ)` [m] and
+//! half-width `w = k_w ∛(s/τ)` [m]. At distance d [m] from its centre it
+//! displaces the surface by `h sin(π (d − R) / w)` for `|d − R| < w` and
+//! nothing elsewhere: a trough inside the ring radius, a crest outside.
+//! Walls reflect it by the method of images ([`crate::reflect`]).
+//!
+//! Storage is struct-of-arrays ([`Waves`]); retirement compacts in place,
+//! keeping the survivors' order, without allocating.
+
+use crate::maths::{cbrt, sin_pi};
+use crate::par;
+use crate::reflect::{image_coord, max_image_distance};
+use crate::scene::{Container, Waves as WaveParams};
+use crate::surface::{band_rows, node_coord, node_range, Grid, RANGE_PAD};
 
 /// How ring waves are summed onto the surface grid.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -11,7 +27,9 @@ pub enum WaveMethod {
     EveryNode,
 }
 
-/// Live wave particles, struct of arrays.
+/// Live wave particles, struct of arrays: wave `k` is index `k` of every
+/// column. `height`, `width` and `radius` are derived from `size` and `tau`
+/// and kept up to date by [`Waves::spawn`] and [`Waves::advance`].
 #[derive(Clone, Debug, Default)]
 pub struct Waves {
     /// Centre x [m].
@@ -30,25 +48,84 @@ pub struct Waves {
     pub radius: Vec<f32>,
 }
 
+/// Height h [m], half-width w [m] and ring radius R [m] of a wave of `size`
+/// quanta at age `tau` [s].
+///
+/// PAPER: §4.1 "Height and width ... are proportional to ∛(size/time)";
+/// the radius "is a function of time", here the constant-speed ring
+/// R = c_w τ.
+#[inline]
+pub fn shape(size: u32, tau: f32, p: &WaveParams) -> (f32, f32, f32) {
+    let q = cbrt(size as f32 / tau);
+    (p.k_h * q, p.k_w * q, p.c_w * tau)
+}
+
 impl Waves {
     /// Number of live waves.
     pub fn len(&self) -> usize {
         self.x.len()
     }
+
     /// Whether no wave is alive.
     pub fn is_empty(&self) -> bool {
         self.x.is_empty()
     }
-    /// Launches a wave of `size` quanta at (x, z), age τ₀.
-    pub fn spawn(&mut self, x: f32, z: f32, size: u32, p: &crate::scene::Waves) {
-        let _ = (x, z, size, p);
+
+    /// Launches a wave of `size` quanta at (x, z) [m], age τ₀. Caps are the
+    /// caller's business: this always pushes.
+    pub fn spawn(&mut self, x: f32, z: f32, size: u32, p: &WaveParams) {
+        let tau = p.tau_0;
+        let (h, w, r) = shape(size, tau, p);
+        self.x.push(x);
+        self.z.push(z);
+        self.size.push(size);
+        self.tau.push(tau);
+        self.height.push(h);
+        self.width.push(w);
+        self.radius.push(r);
     }
-    /// Ages every wave by dt and retires the faded or departed ones; returns
+
+    /// Ages every wave by `dt` [s], updates its height, width and radius, and
+    /// retires those that have faded (`h < h_min`) or whose ring has left
+    /// the container together with all its images of order
+    /// `p.reflection_order` (`R − w` beyond the farthest image-to-container
+    /// distance). Compacts in place, keeping the survivors' order; returns
     /// how many retired.
-    pub fn advance(&mut self, dt: f32, p: &crate::scene::Waves, c: &crate::scene::Container) -> usize {
-        let _ = (dt, p, c);
-        0
+    pub fn advance(&mut self, dt: f32, p: &WaveParams, c: &Container) -> usize {
+        let n = self.len();
+        let mut kept = 0;
+        for k in 0..n {
+            let tau = self.tau[k] + dt;
+            let (h, w, r) = shape(self.size[k], tau, p);
+            let (x, z) = (self.x[k], self.z[k]);
+            let departed = r - w > max_image_distance(x, z, c, p.reflection_order);
+            if h < p.h_min || departed {
+                continue;
+            }
+            self.x[kept] = x;
+            self.z[kept] = z;
+            self.size[kept] = self.size[k];
+            self.tau[kept] = tau;
+            self.height[kept] = h;
+            self.width[kept] = w;
+            self.radius[kept] = r;
+            kept += 1;
+        }
+        let columns = [
+            &mut self.x,
+            &mut self.z,
+            &mut self.tau,
+            &mut self.height,
+            &mut self.width,
+            &mut self.radius,
+        ];
+        for col in columns {
+            col.truncate(kept);
+        }
+        self.size.truncate(kept);
+        n - kept
     }
+
     /// The read-only view.
     pub fn view(&self) -> crate::WavesView<'_> {
         crate::WavesView {
@@ -63,14 +140,455 @@ impl Waves {
     }
 }
 
-/// Adds every wave's ring profile, with wall images up to `order`, to `out`.
+/// One wave, ready to evaluate: height h [m], half-width w [m], 1/w
+/// [m⁻¹] and ring radius R [m].
+#[derive(Clone, Copy, Debug)]
+struct Ring {
+    h: f32,
+    w: f32,
+    inv_w: f32,
+    r: f32,
+}
+
+/// `o` plus the ring's displacement at a node `ddx` [m] along x from the
+/// (image) centre, given the squared z offset `ddz2` [m²]: the one per-node
+/// formula of both methods, so they agree bit for bit. A node outside the
+/// ring is left exactly as it was (no `+ 0.0`, which would turn −0 into +0).
+///
+/// PAPER: §4.1 EW_k = h sin(π (r − h − d_c) / w).
+/// DEVIATION: h sin(π (d − R) / w) on |d − R| < w only, because the printed
+/// argument subtracts a height from a radius and its sign puts the crest
+/// inside; one trough inside R and one crest outside is the ring the text
+/// and figures show, and the paper evaluates "only the waves that affect
+/// the grid"; see docs/model.md#ring-profile.
+#[inline(always)]
+fn ring_add(o: f32, ddx: f32, ddz2: f32, ring: &Ring) -> f32 {
+    let d = (ddx * ddx + ddz2).sqrt();
+    let t = d - ring.r;
+    let v = ring.h * sin_pi(t * ring.inv_w);
+    if t.abs() < ring.w {
+        o + v
+    } else {
+        o
+    }
+}
+
+/// Adds every wave's ring profile, with wall images up to `order`, to `out`
+/// (a `grid`-shaped field [m], see [`crate::surface`] for the layout).
+///
+/// Images are those of [`crate::reflect::images`]; every node sums its
+/// terms in wave order, then image order, with either `method`, on any
+/// thread count, so the two methods give the same bits. The grid is split
+/// into bands of rows, each evaluated (in parallel) over all waves.
+///
+/// PAPER: §4.1 Effect_waves = Σ_k EW_k, with the reflection "as if there are
+/// grid cells outside the container".
+/// DEVIATION: images up to any `order`, because order 1 (the paper's ghost
+/// cells) lets a ring vanish at a second wall; see
+/// docs/model.md#reflection-order.
 pub fn accumulate(
     w: &Waves,
-    c: &crate::scene::Container,
+    c: &Container,
     order: u32,
     grid: &Grid,
     method: WaveMethod,
     out: &mut [f32],
 ) {
-    let _ = (w, c, order, grid, method, out);
+    assert_eq!(out.len(), grid.len(), "surface field size");
+    if w.is_empty() || grid.is_empty() {
+        return;
+    }
+    let rows = band_rows(grid.nz);
+    par::for_chunks_mut(out, rows * grid.nx, |band, chunk| {
+        let iz0 = band * rows;
+        match method {
+            WaveMethod::Annulus => annulus_band(w, c, order, grid, iz0, chunk),
+            WaveMethod::EveryNode => every_node_band(w, c, order, grid, iz0, chunk),
+        }
+    });
+}
+
+/// The reference: rows `iz0..` of `band`, every node, every wave and image.
+fn every_node_band(
+    w: &Waves,
+    c: &Container,
+    order: u32,
+    grid: &Grid,
+    iz0: usize,
+    band: &mut [f32],
+) {
+    let n = order as i32;
+    for k in 0..w.len() {
+        let ring = ring_of(w, k);
+        for j in -n..=n {
+            let cz = image_coord(w.z[k], c.length, j);
+            for i in -n..=n {
+                let cx = image_coord(w.x[k], c.width, i);
+                for (r, row) in band.chunks_exact_mut(grid.nx).enumerate() {
+                    let ddz = node_coord(iz0 + r, grid.dz) - cz;
+                    let ddz2 = ddz * ddz;
+                    for (ix, o) in row.iter_mut().enumerate() {
+                        *o = ring_add(*o, node_coord(ix, grid.dx) - cx, ddz2, &ring);
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[inline]
+fn ring_of(w: &Waves, k: usize) -> Ring {
+    let (h, wd) = (w.height[k], w.width[k]);
+    Ring {
+        h,
+        w: wd,
+        inv_w: 1.0 / wd,
+        r: w.radius[k],
+    }
+}
+
+/// The fast path: rows `iz0..` of `band`; per wave and image only the rows
+/// that cross the annulus `[R − w, R + w]` (padded by [`RANGE_PAD`]), and
+/// in each row only the outer chord minus the inner chord.
+fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
+    let n = order as i32;
+    let nx = grid.nx;
+    let iz1 = iz0 + band.len() / nx;
+    let (inv_dx, inv_dz) = (1.0 / grid.dx, 1.0 / grid.dz);
+    // The band's extent [m]: no node of it lies outside.
+    let (x_max, z_lo, z_hi) = (
+        nx as f32 * grid.dx,
+        iz0 as f32 * grid.dz,
+        iz1 as f32 * grid.dz,
+    );
+    // Bounds |cx| + |cz| of every image centre, for the padding.
+    let span = (n + 1) as f32 * (c.width.abs() + c.length.abs());
+    for k in 0..w.len() {
+        let ring = ring_of(w, k);
+        let pad = RANGE_PAD * (w.x[k].abs() + w.z[k].abs() + span + ring.r + ring.w);
+        let ro = ring.r + ring.w + pad;
+        let ri = ring.r - ring.w - pad;
+        let (ro2, ri2) = (ro * ro, ri * ri);
+        for j in -n..=n {
+            let cz = image_coord(w.z[k], c.length, j);
+            let (r_lo, r_hi) = node_range(cz, ro, inv_dz, grid.nz);
+            let (r_lo, r_hi) = (r_lo.max(iz0), r_hi.min(iz1));
+            if r_lo >= r_hi {
+                continue;
+            }
+            let fz = (cz - z_lo).abs().max((cz - z_hi).abs());
+            for i in -n..=n {
+                let cx = image_coord(w.x[k], c.width, i);
+                if cx + ro < 0.0 || cx - ro > x_max {
+                    continue;
+                }
+                // The band lies wholly inside the ring's hole.
+                let fx = cx.abs().max((cx - x_max).abs());
+                if ri > 0.0 && fx * fx + fz * fz < ri2 {
+                    continue;
+                }
+                for iz in r_lo..r_hi {
+                    let ddz = node_coord(iz, grid.dz) - cz;
+                    let ddz2 = ddz * ddz;
+                    let so = ro2 - ddz2;
+                    if so <= 0.0 {
+                        continue;
+                    }
+                    let (a, b) = node_range(cx, so.sqrt(), inv_dx, nx);
+                    if a >= b {
+                        continue;
+                    }
+                    let row = &mut band[(iz - iz0) * nx..][..nx];
+                    // Nodes strictly inside the inner chord cannot pass.
+                    let si = ri2 - ddz2;
+                    let (e0, e1) = if ri > 0.0 && si > 0.0 {
+                        let xi = si.sqrt();
+                        let e0 = ((cx - xi) * inv_dx - 0.5).ceil().max(0.0) as usize;
+                        let e1 = (((cx + xi) * inv_dx - 0.5).floor() + 1.0).max(0.0) as usize;
+                        (e0.clamp(a, b), e1.clamp(a, b))
+                    } else {
+                        (b, b)
+                    };
+                    if e0 < e1 {
+                        ring_span(row, a, e0, grid.dx, cx, ddz2, &ring);
+                        ring_span(row, e1, b, grid.dx, cx, ddz2, &ring);
+                    } else {
+                        ring_span(row, a, b, grid.dx, cx, ddz2, &ring);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Adds the ring to nodes `a..b` of one row (a straight loop the compiler
+/// vectorises).
+#[inline(always)]
+fn ring_span(row: &mut [f32], a: usize, b: usize, dx: f32, cx: f32, ddz2: f32, ring: &Ring) {
+    for (ix, o) in (a..b).zip(row[a..b].iter_mut()) {
+        *o = ring_add(*o, node_coord(ix, dx) - cx, ddz2, ring);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn params() -> WaveParams {
+        WaveParams::default()
+    }
+
+    fn container(width: f32, length: f32) -> Container {
+        Container {
+            width,
+            length,
+            water_depth: 0.1,
+        }
+    }
+
+    fn run(w: &Waves, c: &Container, order: u32, grid: &Grid, method: WaveMethod) -> Vec<f32> {
+        let mut out = vec![0.0; grid.len()];
+        accumulate(w, c, order, grid, method, &mut out);
+        out
+    }
+
+    #[test]
+    fn spawn_sets_the_derived_columns() {
+        let p = params();
+        let mut w = Waves::default();
+        w.spawn(0.1, 0.2, 54, &p);
+        assert_eq!(w.len(), 1);
+        assert_eq!(w.tau[0], p.tau_0);
+        // ∛(54 / 0.02) = ∛2700 ≈ 13.925.
+        let q = (54.0f64 / 0.02).powf(1.0 / 3.0) as f32;
+        assert!((w.height[0] - p.k_h * q).abs() < 1e-9);
+        assert!((w.width[0] - p.k_w * q).abs() < 1e-7);
+        assert!((w.radius[0] - p.c_w * p.tau_0).abs() < 1e-9);
+        assert_eq!(w.view().len(), 1);
+    }
+
+    #[test]
+    fn advance_ages_and_retires_in_order() {
+        let p = WaveParams {
+            h_min: 1e-5,
+            reflection_order: 0,
+            ..params()
+        };
+        let c = container(0.24, 0.24);
+        let mut w = Waves::default();
+        w.spawn(0.12, 0.12, 200, &p); // big: lives long
+        w.spawn(0.05, 0.05, 1, &p); // small: fades first
+        w.spawn(0.2, 0.1, 100, &p);
+        assert_eq!(w.advance(0.01, &p, &c), 0);
+        assert!((w.tau[0] - (p.tau_0 + 0.01)).abs() < 1e-7);
+        assert_eq!(w.radius[0], p.c_w * w.tau[0]);
+        // Step until every ring has left the container (the 1-quantum wave
+        // goes first, its ring being the thinnest), checking the order.
+        let mut retired = 0;
+        let mut t = 0.0;
+        while !w.is_empty() && t < 10.0 {
+            let before: Vec<u32> = w.size.clone();
+            let gone = w.advance(0.05, &p, &c);
+            retired += gone;
+            t += 0.05;
+            // Survivors keep their relative order.
+            let mut it = before.iter();
+            for s in &w.size {
+                assert!(
+                    it.any(|b| b == s),
+                    "order changed: {before:?} -> {:?}",
+                    w.size
+                );
+            }
+        }
+        assert_eq!(retired, 3);
+        assert!(w.is_empty());
+    }
+
+    #[test]
+    fn a_wave_leaves_once_its_inner_edge_passes_the_farthest_corner() {
+        let p = WaveParams {
+            h_min: 0.0,
+            reflection_order: 0,
+            ..params()
+        };
+        let c = container(0.24, 0.24);
+        let mut w = Waves::default();
+        w.spawn(0.12, 0.12, 50, &p);
+        let corner = (2.0f32 * 0.12 * 0.12).sqrt();
+        let mut t = p.tau_0;
+        loop {
+            let (_, wd, r) = shape(50, t + 0.01, &p);
+            let gone = w.advance(0.01, &p, &c);
+            t += 0.01;
+            assert_eq!(gone == 1, r - wd > corner, "at τ = {t}");
+            if gone == 1 {
+                break;
+            }
+        }
+        // With order-1 images it would have lived longer.
+        let p1 = WaveParams {
+            reflection_order: 1,
+            ..p
+        };
+        let mut w1 = Waves::default();
+        w1.spawn(0.12, 0.12, 50, &p1);
+        assert_eq!(w1.advance(t - p.tau_0, &p1, &c), 0);
+    }
+
+    #[test]
+    fn faded_waves_retire() {
+        let p = WaveParams {
+            h_min: 1e-3,
+            ..params()
+        };
+        let c = container(0.24, 0.24);
+        let mut w = Waves::default();
+        w.spawn(0.1, 0.1, 30, &p);
+        assert_eq!(w.advance(0.0, &p, &c), 1);
+        assert!(w.is_empty());
+    }
+
+    #[test]
+    fn every_node_matches_the_formula() {
+        // Independent f64 evaluation of h sin(π (d − R) / w), no images.
+        let p = params();
+        let c = container(0.24, 0.18);
+        let grid = Grid::over(&c, 48, 36);
+        let mut w = Waves::default();
+        w.spawn(0.07, 0.11, 120, &p);
+        w.advance(0.2, &p, &c);
+        w.spawn(0.18, 0.03, 40, &p);
+        let got = run(&w, &c, 0, &grid, WaveMethod::EveryNode);
+        let mut nonzero = 0;
+        for iz in 0..grid.nz {
+            for ix in 0..grid.nx {
+                let (x, z) = (
+                    (ix as f64 + 0.5) * grid.dx as f64,
+                    (iz as f64 + 0.5) * grid.dz as f64,
+                );
+                let mut want = 0.0f64;
+                for k in 0..w.len() {
+                    let d = ((x - w.x[k] as f64).powi(2) + (z - w.z[k] as f64).powi(2)).sqrt();
+                    let t = d - w.radius[k] as f64;
+                    if t.abs() < w.width[k] as f64 {
+                        let u = std::f64::consts::PI * t / w.width[k] as f64;
+                        want += w.height[k] as f64 * u.sin();
+                    }
+                }
+                let g = got[iz * grid.nx + ix] as f64;
+                assert!((g - want).abs() < 2e-9, "node ({ix}, {iz}): {g} vs {want}");
+                nonzero += (g != 0.0) as usize;
+            }
+        }
+        assert!(
+            nonzero > 50,
+            "the rings should touch many nodes, got {nonzero}"
+        );
+    }
+
+    #[test]
+    fn trough_inside_crest_outside() {
+        let p = params();
+        let c = container(0.24, 0.24);
+        let grid = Grid::over(&c, 240, 240);
+        let mut w = Waves::default();
+        w.spawn(grid.node_x(120), grid.node_z(120), 100, &p);
+        w.advance(0.3, &p, &c);
+        let out = run(&w, &c, 0, &grid, WaveMethod::Annulus);
+        let (r, wd) = (w.radius[0], w.width[0]);
+        let at = |d: f32| out[120 * 240 + 120 + (d / grid.dx).round() as usize];
+        assert!(at(r - 0.5 * wd) < 0.0);
+        assert!(at(r + 0.5 * wd) > 0.0);
+        assert_eq!(at(r - 1.5 * wd), 0.0);
+    }
+
+    #[test]
+    fn thread_count_does_not_change_the_bits() {
+        let p = params();
+        let c = container(0.24, 0.24);
+        let grid = Grid::over(&c, 80, 80);
+        let mut w = Waves::default();
+        for k in 0..60u32 {
+            let f = k as f32 / 60.0;
+            w.spawn(0.24 * f, 0.24 * (1.0 - f * f), 24 + 3 * k, &p);
+            w.advance(0.03, &p, &c);
+        }
+        let at = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| run(&w, &c, 2, &grid, WaveMethod::Annulus))
+        };
+        let one = at(1);
+        for threads in [2, 3, 8] {
+            let many = at(threads);
+            assert!(one
+                .iter()
+                .zip(&many)
+                .all(|(a, b)| a.to_bits() == b.to_bits()));
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(160))]
+
+        #[test]
+        fn annulus_equals_every_node_bit_for_bit(
+            width in 0.01f32..1.5,
+            length in 0.01f32..1.5,
+            nx in 1usize..100,
+            nz in 1usize..100,
+            order in 0u32..=2,
+            k_w in 1e-4f32..2e-2,
+            c_w in 0.01f32..1.0,
+            waves in prop::collection::vec(
+                (-0.1f32..1.1, -0.1f32..1.1, 1u32..400, 0.0f32..3.0),
+                0..25,
+            ),
+        ) {
+            let c = container(width, length);
+            let grid = Grid::over(&c, nx, nz);
+            let p = WaveParams { k_w, c_w, ..params() };
+            let mut w = Waves::default();
+            for (fx, fz, size, age) in waves {
+                w.spawn(fx * width, fz * length, size, &p);
+                let last = w.len() - 1;
+                w.tau[last] += age;
+                let (h, wd, r) = shape(size, w.tau[last], &p);
+                w.height[last] = h;
+                w.width[last] = wd;
+                w.radius[last] = r;
+            }
+            let fast = run(&w, &c, order, &grid, WaveMethod::Annulus);
+            let slow = run(&w, &c, order, &grid, WaveMethod::EveryNode);
+            for (k, (a, b)) in fast.iter().zip(&slow).enumerate() {
+                prop_assert_eq!(a.to_bits(), b.to_bits(), "node {}: {} vs {}", k, a, b);
+            }
+        }
+
+        #[test]
+        fn annulus_equals_every_node_on_fine_grids(
+            nx in 100usize..600,
+            order in 0u32..=1,
+            waves in prop::collection::vec((0.0f32..1.0, 0.0f32..1.0, 1u32..200, 0.0f32..2.0), 1..6),
+        ) {
+            // Thin rings on fine grids: many tangent rows and chords.
+            let c = container(0.3, 0.2);
+            let grid = Grid::over(&c, nx, nx * 2 / 3);
+            let p = WaveParams { k_w: 3e-4, ..params() };
+            let mut w = Waves::default();
+            for (fx, fz, size, age) in waves {
+                w.spawn(fx * c.width, fz * c.length, size, &p);
+                w.advance(age, &WaveParams { h_min: 0.0, reflection_order: 8, ..p.clone() }, &c);
+            }
+            let fast = run(&w, &c, order, &grid, WaveMethod::Annulus);
+            let slow = run(&w, &c, order, &grid, WaveMethod::EveryNode);
+            for (k, (a, b)) in fast.iter().zip(&slow).enumerate() {
+                prop_assert_eq!(a.to_bits(), b.to_bits(), "node {}: {} vs {}", k, a, b);
+            }
+        }
+    }
 }
