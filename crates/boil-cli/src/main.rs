@@ -1,1 +1,38 @@
-fn main() {}
+//! `boil`: simulate boiling water from a scene, write frames, benchmark.
+//!
+//! Each subcommand lives in its own module; this file only parses the
+//! command line and dispatches.
+
+mod bench;
+mod cli;
+mod error;
+mod frames;
+mod npy;
+mod output;
+mod progress;
+mod run;
+mod scene_arg;
+mod scenes_cmd;
+
+use clap::Parser;
+use cli::{Cli, Command, SceneCommand};
+
+fn main() {
+    let cli = Cli::parse();
+    if let Some(n) = cli.threads {
+        if let Err(e) = rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global() {
+            eprintln!("error: could not start {n} threads: {e}");
+            std::process::exit(1);
+        }
+    }
+    let result = match cli.command {
+        Command::Run(args) => run::run(&args),
+        Command::Scenes => scenes_cmd::list(),
+        Command::Scene { command: SceneCommand::Show { name } } => scenes_cmd::show(&name),
+        Command::Bench(args) => bench::bench(&args),
+    };
+    if let Err(e) = result {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
+}

@@ -60,8 +60,8 @@ pub struct Motion {
     pub h_c: f32,
     /// e^(−λ dt): per-step factor of the horizontal velocity.
     pub decay: f32,
-    /// Linear vertical drag [s⁻¹].
-    pub drag: f32,
+    /// Cap on the rise speed [m/s]; infinite when the scene says 0.
+    pub v_max: f32,
     /// Container extent along x [m].
     pub width: f32,
     /// Container extent along z [m].
@@ -78,7 +78,7 @@ impl Motion {
             c2: b.c2,
             h_c: scene.container.water_depth,
             decay: maths::exp(-b.lambda * scene.time.dt),
-            drag: b.drag,
+            v_max: if b.v_max > 0.0 { b.v_max } else { f32::INFINITY },
             width: scene.container.width,
             length: scene.container.length,
         }
@@ -168,8 +168,8 @@ impl Bubbles {
     /// Advances velocities and positions by one step, keeps bubbles inside
     /// the walls, updates radii and ages.
     ///
-    /// Free bubbles: v_y += (c1 (h_c − y) r³ − drag v_y) dt (PAPER: §3.2.3,
-    /// the paper's per-step Δv read as a rate); horizontal velocity decays by
+    /// Free bubbles: v_y += c1 (h_c − y) r³ dt (PAPER: §3.2.3, the paper's
+    /// per-step Δv read as a rate), capped at v_max; horizontal velocity decays by
     /// e^(−λ dt); p += v dt. Attached bubbles slide on the floor (y = 0) with
     /// their decaying horizontal merge velocity.
     pub fn integrate(&mut self, m: &Motion) {
@@ -313,7 +313,9 @@ fn integrate_one(
     if phase == FREE {
         let r3 = *r * *r * *r;
         // PAPER: §3.2.3, Δv = c1 (h_c − p_y) r³, applied as a rate × dt.
-        *vy += (m.c1 * (m.h_c - *y) * r3 - m.drag * *vy) * m.dt;
+        *vy += m.c1 * (m.h_c - *y) * r3 * m.dt;
+        // DEVIATION: terminal speed cap, see docs/model.md#terminal-speed.
+        *vy = vy.min(m.v_max);
         *y += *vy * m.dt;
         if *y < 0.0 {
             *y = 0.0;

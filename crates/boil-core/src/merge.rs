@@ -195,9 +195,26 @@ fn fold(b: &mut Bubbles, a: usize, o: usize, k_merge: f32) {
         v[k] = (va[k] * sa + vo[k] * so) * inv + k_merge * (toward_smaller - p[k]);
     }
     let phase = if b.phase[a] == FREE || b.phase[o] == FREE { FREE } else { ATTACHED };
-    if phase == ATTACHED {
-        p[1] = 0.0;
-        v[1] = 0.0;
+    match (b.phase[a], b.phase[o]) {
+        (ATTACHED, ATTACHED) => {
+            p[1] = 0.0;
+            v[1] = 0.0;
+        }
+        // DEVIATION: a free bubble that sweeps up an attached one keeps its
+        // own height and vertical velocity, because attached bubbles sit in
+        // the floor's boundary layer and carry no vertical momentum; with
+        // the size-weighted rule a departing bubble is dragged back to the
+        // floor by every bubble of the carpet it touches and never leaves.
+        // See docs/model.md#sweeping-up.
+        (FREE, ATTACHED) => {
+            p[1] = pa[1];
+            v[1] = va[1];
+        }
+        (ATTACHED, FREE) => {
+            p[1] = po[1];
+            v[1] = vo[1];
+        }
+        _ => {}
     }
     b.x[a] = p[0];
     b.y[a] = p[1];

@@ -149,9 +149,11 @@ pub struct Bubbles {
     /// Decay rate λ of the horizontal velocity [s⁻¹]: v_xz ← v_xz e^(−λ dt).
     /// Default 6, range [0, 1e4].
     pub lambda: f32,
-    /// Linear drag on the vertical velocity [s⁻¹]; 0 is the paper (no drag).
-    /// Default 0, range [0, 1e4].
-    pub drag: f32,
+    /// Terminal rise speed [m/s]: a cap on a free bubble's v_y. Bubbles of
+    /// 2 to 20 mm rise through water at 0.2 to 0.35 m/s whatever their size,
+    /// while the paper's law (no drag) lets a large bubble reach metres per
+    /// second. 0 means no cap (the paper). Default 0.35, range [0, 100].
+    pub v_max: f32,
 }
 
 /// Ring-wave particles, paper §4.1.
@@ -254,7 +256,7 @@ impl Default for Floor {
 
 impl Default for Bubbles {
     fn default() -> Self {
-        Bubbles { c1: 1.4e6, c2: 6e-4, s_detach: 24, cap: 4000, k_merge: 4.0, lambda: 6.0, drag: 0.0 }
+        Bubbles { c1: 8e8, c2: 1e-3, s_detach: 8, cap: 4000, k_merge: 4.0, lambda: 6.0, v_max: 0.35 }
     }
 }
 
@@ -374,7 +376,7 @@ impl Scene {
         v.int("bubbles.cap", b.cap, 1, 20_000_000);
         v.range("bubbles.k_merge", b.k_merge, 0.0, 1e4);
         v.range("bubbles.lambda", b.lambda, 0.0, 1e4);
-        v.range("bubbles.drag", b.drag, 0.0, 1e4);
+        v.range("bubbles.v_max", b.v_max, 0.0, 100.0);
         // A one-quantum bubble must fit under the surface with room to rise.
         if b.c2.is_finite() && c.water_depth.is_finite() && 4.0 * b.c2 >= c.water_depth {
             v.fail(format!(

@@ -1,0 +1,256 @@
+//! `boil bench`: the project's benchmark. Each benchmark scene is warmed up
+//! to its working state, then the same state (cloned) is stepped with every
+//! configuration: the fast paths on each thread count, and the naive
+//! references (all-pairs merging, every-node waves) on all threads. Ratios
+//! are therefore measured in one run, on one state.
+
+use crate::cli::BenchArgs;
+use crate::error::{Error, Result};
+use boil_core::{MergeMethod, Methods, Phase, Simulation, WaveMethod};
+use std::fmt::Write as _;
+use std::time::Instant;
+
+/// A benchmark scene: the preset and when its warm-up is done.
+struct Spec {
+    name: &'static str,
+    /// What the scene stresses.
+    stresses: &'static str,
+    /// Bubbles alive that end the warm-up.
+    min_bubbles: usize,
+    /// Waves alive that end the warm-up.
+    min_waves: usize,
+    /// Most simulated seconds of warm-up.
+    max_warmup_s: f64,
+}
+
+const SPECS: &[Spec] = &[
+    Spec {
+        name: "paper",
+        stresses: "the paper's set-up at a rolling boil: 2,000 bubbles, 500+ waves, 400x400 B-spline",
+        min_bubbles: 1_900,
+        min_waves: 500,
+        max_warmup_s: 60.0,
+    },
+    Spec {
+        name: "vat_1e3",
+        stresses: "1e3 live bubbles in a deep vat",
+        min_bubbles: 950,
+        min_waves: 0,
+        max_warmup_s: 30.0,
+    },
+    Spec {
+        name: "vat_1e4",
+        stresses: "1e4 live bubbles",
+        min_bubbles: 9_500,
+        min_waves: 0,
+        max_warmup_s: 30.0,
+    },
+    Spec {
+        name: "vat_1e5",
+        stresses: "1e5 live bubbles",
+        min_bubbles: 95_000,
+        min_waves: 0,
+        max_warmup_s: 30.0,
+    },
+    Spec {
+        name: "vat_1e6",
+        stresses: "1e6 live bubbles",
+        min_bubbles: 950_000,
+        min_waves: 0,
+        max_warmup_s: 30.0,
+    },
+];
+
+/// Above this many bubbles the all-pairs reference is not timed (its cost
+/// grows as n²).
+const MAX_REFERENCE_BUBBLES: usize = 20_000;
+
+/// One timed configuration.
+struct Row {
+    scene: String,
+    config: String,
+    bubbles: f64,
+    waves: f64,
+    ms_per_step: f64,
+    phase_ms: [f64; 6],
+}
+
+/// Runs the benchmark.
+pub fn bench(args: &BenchArgs) -> Result<()> {
+    let specs: Vec<&Spec> = if args.scenes.is_empty() {
+        SPECS.iter().collect()
+    } else {
+        args.scenes
+            .iter()
+            .map(|n| {
+                SPECS.iter().find(|s| s.name == n).ok_or_else(|| {
+                    Error(format!(
+                        "unknown benchmark scene '{n}': expected one of {}",
+                        SPECS.iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
+                    ))
+                })
+            })
+            .collect::<Result<_>>()?
+    };
+    let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
+    let mut threads = if args.threads_list.is_empty() { vec![1, cores] } else { args.threads_list.clone() };
+    threads.dedup();
+    if let Some(&t) = threads.iter().find(|&&t| t == 0 || t > 1024) {
+        return Err(Error(format!("--threads-list: thread counts must be in [1, 1024], got {t}")));
+    }
+    let max_threads = *threads.iter().max().unwrap_or(&1);
+    println!("boil bench: {} timed steps per configuration, {cores} cores available", args.steps);
+    let mut rows = Vec::new();
+    for spec in specs {
+        let scene = crate::scene_arg::preset(spec.name)?;
+        let mut sim = Simulation::new(scene)?;
+        let warm = pool(max_threads)?.install(|| warm_up(&mut sim, spec));
+        println!(
+            "\n{} — {}\n  warmed up {:.1} s simulated in {:.1} s: {} bubbles, {} waves",
+            spec.name,
+            spec.stresses,
+            sim.time(),
+            warm,
+            sim.bubbles().len(),
+            sim.waves().len()
+        );
+        for &t in &threads {
+            let row = time(&sim, spec.name, &format!("fast, {t} thread{}", plural(t)), t, args.steps, None)?;
+            print_row(&row);
+            rows.push(row);
+        }
+        if !args.no_reference {
+            let n = sim.bubbles().len();
+            let reference =
+                Methods { merge: MergeMethod::AllPairs, waves: WaveMethod::EveryNode, ..Methods::default() };
+            if n <= MAX_REFERENCE_BUBBLES {
+                let steps = (args.steps / 10).max(3);
+                let label = format!("naive, {max_threads} thread{}", plural(max_threads));
+                let row = time(&sim, spec.name, &label, max_threads, steps, Some(reference))?;
+                print_row(&row);
+                let fast = rows.iter().rev().find(|r| r.scene == spec.name && r.config.ends_with(&format!(
+                    "{max_threads} thread{}",
+                    plural(max_threads)
+                )));
+                if let Some(f) = fast {
+                    println!(
+                        "  speed-up over naive: step {:.1}x, merge {:.1}x, waves {:.1}x",
+                        row.ms_per_step / f.ms_per_step,
+                        row.phase_ms[Phase::Merge as usize] / f.phase_ms[Phase::Merge as usize].max(1e-9),
+                        row.phase_ms[Phase::Waves as usize] / f.phase_ms[Phase::Waves as usize].max(1e-9)
+                    );
+                }
+                rows.push(row);
+            } else {
+                println!("  naive reference skipped: all-pairs merging of {n} bubbles is O(n²)");
+            }
+        }
+    }
+    if let Some(path) = &args.markdown {
+        crate::output::write_atomic(path, markdown(&rows).as_bytes())?;
+        println!("\nMarkdown table written to {}", path.display());
+    }
+    Ok(())
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 {
+        ""
+    } else {
+        "s"
+    }
+}
+
+fn pool(threads: usize) -> Result<rayon::ThreadPool> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Error(format!("cannot start {threads} threads: {e}")))
+}
+
+/// Steps until the spec's working state; returns the wall seconds taken.
+fn warm_up(sim: &mut Simulation, spec: &Spec) -> f64 {
+    let start = Instant::now();
+    while sim.time() < spec.max_warmup_s
+        && (sim.bubbles().len() < spec.min_bubbles || sim.waves().len() < spec.min_waves)
+    {
+        sim.step();
+    }
+    start.elapsed().as_secs_f64()
+}
+
+/// Steps a clone of `sim` `steps` times on `threads` threads.
+fn time(
+    sim: &Simulation,
+    scene: &str,
+    config: &str,
+    threads: usize,
+    steps: u32,
+    methods: Option<Methods>,
+) -> Result<Row> {
+    let mut s = sim.clone();
+    if let Some(m) = methods {
+        s.set_methods(m);
+    }
+    let pool = pool(threads)?;
+    let (mut bubbles, mut waves, mut phases) = (0.0, 0.0, [0.0f64; 6]);
+    let start = Instant::now();
+    pool.install(|| {
+        for _ in 0..steps {
+            s.step();
+            bubbles += s.bubbles().len() as f64;
+            waves += s.waves().len() as f64;
+            for (a, b) in phases.iter_mut().zip(s.stats().phase_seconds) {
+                *a += b;
+            }
+        }
+    });
+    let total = start.elapsed().as_secs_f64();
+    let n = steps as f64;
+    Ok(Row {
+        scene: scene.into(),
+        config: config.into(),
+        bubbles: bubbles / n,
+        waves: waves / n,
+        ms_per_step: 1e3 * total / n,
+        phase_ms: phases.map(|p| 1e3 * p / n),
+    })
+}
+
+fn print_row(r: &Row) {
+    let phases: Vec<String> =
+        Phase::ALL.iter().map(|&p| format!("{} {:.3}", p.name(), r.phase_ms[p as usize])).collect();
+    println!(
+        "  {:<20} {:>9.3} ms/step  {:>8.0} bubbles {:>6.0} waves  {:>7.1} ns/bubble-step  [{}]",
+        r.config,
+        r.ms_per_step,
+        r.bubbles,
+        r.waves,
+        1e6 * r.ms_per_step / r.bubbles.max(1.0),
+        phases.join(", ")
+    );
+}
+
+fn markdown(rows: &[Row]) -> String {
+    let mut s = String::from(
+        "| scene | configuration | bubbles | waves | ms/step | ns/bubble-step | floor | merge | move | waves | bumps | spline |\n\
+         |---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for r in rows {
+        let _ = write!(
+            s,
+            "| {} | {} | {:.0} | {:.0} | {:.3} | {:.1} |",
+            r.scene,
+            r.config,
+            r.bubbles,
+            r.waves,
+            r.ms_per_step,
+            1e6 * r.ms_per_step / r.bubbles.max(1.0)
+        );
+        for p in Phase::ALL {
+            let _ = write!(s, " {:.3} |", r.phase_ms[p as usize]);
+        }
+        s.push('\n');
+    }
+    s
+}

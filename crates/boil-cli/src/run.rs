@@ -1,0 +1,186 @@
+//! `boil run`: simulate a scene and write its frames in the formats of
+//! docs/formats.md (`boil-run` version 1).
+
+use crate::cli::RunArgs;
+use crate::error::{io, Error, Result};
+use crate::frames::{self, FrameClock, Interval};
+use crate::npy::{self, Field};
+use crate::output;
+use boil_core::{Phase, Simulation};
+use serde_json::json;
+use std::io::Write;
+use std::path::Path;
+
+/// Name and version of the output format.
+pub const FORMAT: &str = "boil-run";
+/// Bumped on any incompatible change of the files' layout.
+pub const FORMAT_VERSION: u32 = 1;
+/// The file that marks a folder as a run's output.
+pub const MANIFEST: &str = "manifest.json";
+
+/// Layout of one record of `bubbles_NNNNNN.npy`, 29 bytes, packed.
+const BUBBLE_FIELDS: &[Field] = &[
+    Field { name: "id", dtype: "<u4" },
+    Field { name: "x", dtype: "<f4" },
+    Field { name: "y", dtype: "<f4" },
+    Field { name: "z", dtype: "<f4" },
+    Field { name: "radius", dtype: "<f4" },
+    Field { name: "size", dtype: "<u4" },
+    Field { name: "temp", dtype: "<f4" },
+    Field { name: "phase", dtype: "|u1" },
+];
+const BUBBLE_RECORD: usize = 29;
+
+/// Runs the command.
+pub fn run(args: &RunArgs) -> Result<()> {
+    let scene = crate::scene_arg::load(args.sim.scene.as_deref(), args.sim.seed)?;
+    let clock = FrameClock::new(args.sim.seconds, args.sim.fps, scene.time.dt);
+    let mut sim = Simulation::new(scene)?;
+    let out = &args.out;
+    output::prepare_dir(out, MANIFEST, args.force)?;
+    let frames_dir = out.join("frames");
+    if frames_dir.exists() {
+        std::fs::remove_dir_all(&frames_dir).map_err(|e| io("cannot clear", &frames_dir, e))?;
+    }
+    if !args.stats_only {
+        output::create_dir(&frames_dir)?;
+    }
+    output::write_atomic(&out.join("scene.toml"), sim.scene().to_toml_string().as_bytes())?;
+    write_manifest(out, &sim, &clock, args, false)?;
+
+    let stats_path = out.join("stats.jsonl");
+    let stats_tmp = output::tmp_path(&stats_path);
+    let mut stats =
+        std::io::BufWriter::new(std::fs::File::create(&stats_tmp).map_err(|e| io("cannot create", &stats_tmp, e))?);
+    let bar = crate::progress::bar(clock.frames as u64, "frames");
+    let mut bubble_bytes = Vec::new();
+    frames::drive(&mut sim, &clock, |k, sim, iv| -> Result<()> {
+        let line = stats_record(k, sim, iv);
+        writeln!(stats, "{line}").map_err(|e| io("cannot write", &stats_tmp, e))?;
+        if !args.stats_only {
+            write_frame(&frames_dir, k, sim, &mut bubble_bytes)?;
+        }
+        bar.inc(1);
+        Ok(())
+    })?;
+    stats.flush().map_err(|e| io("cannot write", &stats_tmp, e))?;
+    drop(stats);
+    std::fs::rename(&stats_tmp, &stats_path).map_err(|e| io("cannot finish writing", &stats_path, e))?;
+    write_manifest(out, &sim, &clock, args, true)?;
+    bar.finish_and_clear();
+    let t = sim.totals();
+    eprintln!(
+        "{} frames of {:.2} s written to {}: {} bubbles generated, {} popped, {} alive",
+        clock.frames,
+        sim.time(),
+        out.display(),
+        t.generated_quanta,
+        t.popped_bubbles,
+        sim.bubbles().len()
+    );
+    Ok(())
+}
+
+fn write_frame(dir: &Path, k: usize, sim: &Simulation, buf: &mut Vec<u8>) -> Result<()> {
+    let s = sim.fine_surface();
+    output::write_atomic(
+        &dir.join(format!("surface_{k:06}.npy")),
+        &npy::f32_array(&[s.nz, s.nx], s.heights),
+    )?;
+    let f = sim.floor();
+    output::write_atomic(
+        &dir.join(format!("floor_{k:06}.npy")),
+        &npy::f32_array(&[f.nz, f.nx], f.temperature),
+    )?;
+    let b = sim.bubbles();
+    buf.clear();
+    for i in 0..b.len() {
+        buf.extend_from_slice(&b.id[i].to_le_bytes());
+        for v in [b.x[i], b.y[i], b.z[i], b.radius[i]] {
+            buf.extend_from_slice(&v.to_le_bytes());
+        }
+        buf.extend_from_slice(&b.size[i].to_le_bytes());
+        buf.extend_from_slice(&b.temp[i].to_le_bytes());
+        buf.push(b.phase[i]);
+    }
+    debug_assert_eq!(buf.len(), b.len() * BUBBLE_RECORD);
+    output::write_atomic(&dir.join(format!("bubbles_{k:06}.npy")), &npy::records(BUBBLE_FIELDS, b.len(), buf))
+}
+
+/// One line of stats.jsonl.
+pub fn stats_record(k: usize, sim: &Simulation, iv: &Interval) -> serde_json::Value {
+    let s = sim.stats();
+    let t = sim.totals();
+    let steps = iv.steps.max(1) as f64;
+    let mut phase_ms = serde_json::Map::new();
+    for ph in Phase::ALL {
+        phase_ms.insert(ph.name().into(), json!(1e3 * iv.phase_seconds[ph as usize] / steps));
+    }
+    let b = sim.bubbles();
+    let attached = b.phase.iter().filter(|&&p| p == boil_core::ATTACHED).count();
+    let f = sim.floor();
+    let (lo, hi) = s.surface;
+    json!({
+        "frame": k,
+        "time": sim.time(),
+        "step": t.steps,
+        "bubbles_attached": attached,
+        "bubbles_free": b.len() - attached,
+        "waves": sim.waves().len(),
+        "generated_quanta": t.generated_quanta,
+        "popped_quanta": t.popped_quanta,
+        "alive_quanta": t.alive_quanta,
+        "popped_bubbles": t.popped_bubbles,
+        "merges": iv.merges,
+        "detached": iv.detached,
+        "popped": iv.popped,
+        "generated": iv.generated,
+        "skipped_generations": iv.skipped,
+        "floor_t_min": min(f.temperature),
+        "floor_t_mean": mean(f.temperature),
+        "floor_t_max": max(f.temperature),
+        "surface_min": if lo.is_finite() { lo } else { 0.0 },
+        "surface_max": if hi.is_finite() { hi } else { 0.0 },
+        "step_ms": phase_ms,
+    })
+}
+
+fn min(v: &[f32]) -> f32 {
+    v.iter().copied().fold(f32::INFINITY, f32::min)
+}
+
+fn max(v: &[f32]) -> f32 {
+    v.iter().copied().fold(f32::NEG_INFINITY, f32::max)
+}
+
+fn mean(v: &[f32]) -> f64 {
+    v.iter().map(|&x| x as f64).sum::<f64>() / v.len().max(1) as f64
+}
+
+fn write_manifest(out: &Path, sim: &Simulation, clock: &FrameClock, args: &RunArgs, complete: bool) -> Result<()> {
+    let sc = sim.scene();
+    let fine = sim.fine_surface();
+    let f = sim.floor();
+    let manifest = json!({
+        "format": FORMAT,
+        "version": FORMAT_VERSION,
+        "complete": complete,
+        "scene": sc.name,
+        "seed": sc.seed,
+        "dt": sc.time.dt,
+        "fps": clock.fps,
+        "frames": clock.frames,
+        "frame_time": "frame k shows t = k / fps",
+        "units": {"length": "m", "temperature": "degC", "time": "s", "up": "+y"},
+        "container": {"width": sc.container.width, "length": sc.container.length, "water_depth": sc.container.water_depth},
+        "surface": {"nx": fine.nx, "nz": fine.nz, "dx": fine.dx, "dz": fine.dz,
+                    "file": "frames/surface_{frame:06}.npy", "values": "height above water_depth, [iz][ix]"},
+        "floor": {"nx": f.nx, "nz": f.nz, "dx": f.dx, "dz": f.dz,
+                  "file": "frames/floor_{frame:06}.npy", "values": "temperature, [iz][ix]"},
+        "bubbles": {"file": "frames/bubbles_{frame:06}.npy", "phase": {"0": "attached", "1": "free"}},
+        "stats": "stats.jsonl",
+        "data_files": !args.stats_only,
+    });
+    let text = serde_json::to_string_pretty(&manifest).map_err(|e| Error(e.to_string()))?;
+    output::write_atomic(&out.join(MANIFEST), text.as_bytes())
+}
