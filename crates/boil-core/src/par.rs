@@ -47,6 +47,29 @@ where
     }
 }
 
+/// Runs `f(chunk_index, a_chunk, b_chunk)` over `a.chunks_mut(a_len)` and
+/// `b.chunks_mut(b_len)` taken pairwise (chunk `i` of each), in parallel when
+/// the `parallel` feature is on. For two outputs of different strides over
+/// the same rows, e.g. heights (1 float per node) and normals (3 per node).
+pub(crate) fn for_chunk_pairs_mut<A, B, F>(a: &mut [A], a_len: usize, b: &mut [B], b_len: usize, f: F)
+where
+    A: Send,
+    B: Send,
+    F: Fn(usize, &mut [A], &mut [B]) + Sync + Send,
+{
+    let (a_len, b_len) = (a_len.max(1), b_len.max(1));
+    debug_assert_eq!(a.len().div_ceil(a_len), b.len().div_ceil(b_len));
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        a.par_chunks_mut(a_len).zip(b.par_chunks_mut(b_len)).enumerate().for_each(|(i, (x, y))| f(i, x, y));
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        a.chunks_mut(a_len).zip(b.chunks_mut(b_len)).enumerate().for_each(|(i, (x, y))| f(i, x, y));
+    }
+}
+
 /// Number of worker threads the parallel loops may use (1 without the
 /// `parallel` feature). Used to size chunks, never to shape results.
 pub(crate) fn threads() -> usize {

@@ -31,12 +31,7 @@ pub struct Grid {
 impl Grid {
     /// The `nx × nz` grid covering container `c` exactly.
     pub fn over(c: &Container, nx: usize, nz: usize) -> Grid {
-        Grid {
-            nx,
-            nz,
-            dx: c.width / nx as f32,
-            dz: c.length / nz as f32,
-        }
+        Grid { nx, nz, dx: c.width / nx as f32, dz: c.length / nz as f32 }
     }
 
     /// Number of nodes, `nx × nz`.
@@ -136,14 +131,7 @@ fn bump(b: &BubblesView<'_>, k: usize, h_c: f32, p: &Surface) -> Option<Bump> {
         return None;
     }
     let rho2 = rho * rho;
-    Some(Bump {
-        a,
-        x: b.x[k],
-        z: b.z[k],
-        rho,
-        rho2,
-        inv_rho2: 1.0 / rho2,
-    })
+    Some(Bump { a, x: b.x[k], z: b.z[k], rho, rho2, inv_rho2: 1.0 / rho2 })
 }
 
 /// Height [m] that bump `e` adds at squared horizontal distance `d2` [m²]
@@ -178,13 +166,7 @@ fn bump_at(e: &Bump, d2: f32) -> Option<f32> {
 /// describes ("increases the height of the fluid surface grids above it",
 /// "linearly increases when it approaches the surface"); see
 /// docs/model.md#bubble-bump.
-pub fn accumulate_bubbles(
-    b: &BubblesView<'_>,
-    h_c: f32,
-    p: &Surface,
-    grid: &Grid,
-    out: &mut [f32],
-) {
+pub fn accumulate_bubbles(b: &BubblesView<'_>, h_c: f32, p: &Surface, grid: &Grid, out: &mut [f32]) {
     assert_eq!(out.len(), grid.len(), "surface field size");
     if b.is_empty() || grid.is_empty() {
         return;
@@ -352,10 +334,7 @@ mod tests {
         assert!(out.iter().all(|v| *v == 0.0));
         let mut cols = Cols::default();
         cols.push(0.1, c.water_depth, 0.1, 0.004, FREE);
-        let p = Surface {
-            th: 0.0,
-            ..params()
-        };
+        let p = Surface { th: 0.0, ..params() };
         accumulate_bubbles(&cols.view(), c.water_depth, &p, &grid, &mut out);
         assert!(out.iter().all(|v| *v == 0.0));
     }

@@ -111,14 +111,8 @@ impl Waves {
             self.radius[kept] = r;
             kept += 1;
         }
-        let columns = [
-            &mut self.x,
-            &mut self.z,
-            &mut self.tau,
-            &mut self.height,
-            &mut self.width,
-            &mut self.radius,
-        ];
+        let columns =
+            [&mut self.x, &mut self.z, &mut self.tau, &mut self.height, &mut self.width, &mut self.radius];
         for col in columns {
             col.truncate(kept);
         }
@@ -186,14 +180,7 @@ fn ring_add(o: f32, ddx: f32, ddz2: f32, ring: &Ring) -> f32 {
 /// DEVIATION: images up to any `order`, because order 1 (the paper's ghost
 /// cells) lets a ring vanish at a second wall; see
 /// docs/model.md#reflection-order.
-pub fn accumulate(
-    w: &Waves,
-    c: &Container,
-    order: u32,
-    grid: &Grid,
-    method: WaveMethod,
-    out: &mut [f32],
-) {
+pub fn accumulate(w: &Waves, c: &Container, order: u32, grid: &Grid, method: WaveMethod, out: &mut [f32]) {
     assert_eq!(out.len(), grid.len(), "surface field size");
     if w.is_empty() || grid.is_empty() {
         return;
@@ -209,14 +196,7 @@ pub fn accumulate(
 }
 
 /// The reference: rows `iz0..` of `band`, every node, every wave and image.
-fn every_node_band(
-    w: &Waves,
-    c: &Container,
-    order: u32,
-    grid: &Grid,
-    iz0: usize,
-    band: &mut [f32],
-) {
+fn every_node_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
     let n = order as i32;
     for k in 0..w.len() {
         let ring = ring_of(w, k);
@@ -239,12 +219,7 @@ fn every_node_band(
 #[inline]
 fn ring_of(w: &Waves, k: usize) -> Ring {
     let (h, wd) = (w.height[k], w.width[k]);
-    Ring {
-        h,
-        w: wd,
-        inv_w: 1.0 / wd,
-        r: w.radius[k],
-    }
+    Ring { h, w: wd, inv_w: 1.0 / wd, r: w.radius[k] }
 }
 
 /// The fast path: rows `iz0..` of `band`; per wave and image only the rows
@@ -256,11 +231,7 @@ fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, b
     let iz1 = iz0 + band.len() / nx;
     let (inv_dx, inv_dz) = (1.0 / grid.dx, 1.0 / grid.dz);
     // The band's extent [m]: no node of it lies outside.
-    let (x_max, z_lo, z_hi) = (
-        nx as f32 * grid.dx,
-        iz0 as f32 * grid.dz,
-        iz1 as f32 * grid.dz,
-    );
+    let (x_max, z_lo, z_hi) = (nx as f32 * grid.dx, iz0 as f32 * grid.dz, iz1 as f32 * grid.dz);
     // Bounds |cx| + |cz| of every image centre, for the padding.
     let span = (n + 1) as f32 * (c.width.abs() + c.length.abs());
     for k in 0..w.len() {
@@ -340,11 +311,7 @@ mod tests {
     }
 
     fn container(width: f32, length: f32) -> Container {
-        Container {
-            width,
-            length,
-            water_depth: 0.1,
-        }
+        Container { width, length, water_depth: 0.1 }
     }
 
     fn run(w: &Waves, c: &Container, order: u32, grid: &Grid, method: WaveMethod) -> Vec<f32> {
@@ -370,11 +337,7 @@ mod tests {
 
     #[test]
     fn advance_ages_and_retires_in_order() {
-        let p = WaveParams {
-            h_min: 1e-5,
-            reflection_order: 0,
-            ..params()
-        };
+        let p = WaveParams { h_min: 1e-5, reflection_order: 0, ..params() };
         let c = container(0.24, 0.24);
         let mut w = Waves::default();
         w.spawn(0.12, 0.12, 200, &p); // big: lives long
@@ -395,11 +358,7 @@ mod tests {
             // Survivors keep their relative order.
             let mut it = before.iter();
             for s in &w.size {
-                assert!(
-                    it.any(|b| b == s),
-                    "order changed: {before:?} -> {:?}",
-                    w.size
-                );
+                assert!(it.any(|b| b == s), "order changed: {before:?} -> {:?}", w.size);
             }
         }
         assert_eq!(retired, 3);
@@ -408,11 +367,7 @@ mod tests {
 
     #[test]
     fn a_wave_leaves_once_its_inner_edge_passes_the_farthest_corner() {
-        let p = WaveParams {
-            h_min: 0.0,
-            reflection_order: 0,
-            ..params()
-        };
+        let p = WaveParams { h_min: 0.0, reflection_order: 0, ..params() };
         let c = container(0.24, 0.24);
         let mut w = Waves::default();
         w.spawn(0.12, 0.12, 50, &p);
@@ -428,10 +383,7 @@ mod tests {
             }
         }
         // With order-1 images it would have lived longer.
-        let p1 = WaveParams {
-            reflection_order: 1,
-            ..p
-        };
+        let p1 = WaveParams { reflection_order: 1, ..p };
         let mut w1 = Waves::default();
         w1.spawn(0.12, 0.12, 50, &p1);
         assert_eq!(w1.advance(t - p.tau_0, &p1, &c), 0);
@@ -439,10 +391,7 @@ mod tests {
 
     #[test]
     fn faded_waves_retire() {
-        let p = WaveParams {
-            h_min: 1e-3,
-            ..params()
-        };
+        let p = WaveParams { h_min: 1e-3, ..params() };
         let c = container(0.24, 0.24);
         let mut w = Waves::default();
         w.spawn(0.1, 0.1, 30, &p);
@@ -464,10 +413,7 @@ mod tests {
         let mut nonzero = 0;
         for iz in 0..grid.nz {
             for ix in 0..grid.nx {
-                let (x, z) = (
-                    (ix as f64 + 0.5) * grid.dx as f64,
-                    (iz as f64 + 0.5) * grid.dz as f64,
-                );
+                let (x, z) = ((ix as f64 + 0.5) * grid.dx as f64, (iz as f64 + 0.5) * grid.dz as f64);
                 let mut want = 0.0f64;
                 for k in 0..w.len() {
                     let d = ((x - w.x[k] as f64).powi(2) + (z - w.z[k] as f64).powi(2)).sqrt();
@@ -482,10 +428,7 @@ mod tests {
                 nonzero += (g != 0.0) as usize;
             }
         }
-        assert!(
-            nonzero > 50,
-            "the rings should touch many nodes, got {nonzero}"
-        );
+        assert!(nonzero > 50, "the rings should touch many nodes, got {nonzero}");
     }
 
     #[test]
@@ -516,19 +459,13 @@ mod tests {
             w.advance(0.03, &p, &c);
         }
         let at = |threads: usize| {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
             pool.install(|| run(&w, &c, 2, &grid, WaveMethod::Annulus))
         };
         let one = at(1);
         for threads in [2, 3, 8] {
             let many = at(threads);
-            assert!(one
-                .iter()
-                .zip(&many)
-                .all(|(a, b)| a.to_bits() == b.to_bits()));
+            assert!(one.iter().zip(&many).all(|(a, b)| a.to_bits() == b.to_bits()));
         }
     }
 
