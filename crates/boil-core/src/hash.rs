@@ -49,7 +49,7 @@ impl SpatialHash {
 
     #[inline]
     fn bucket_of(&self, c: [i32; 3]) -> usize {
-        hash3(c) as usize % self.table_len
+        hash3(c) as usize & (self.table_len - 1)
     }
 
     /// Rebuilds the hash over the points (x[i], y[i], z[i]) with cubes of
@@ -58,7 +58,7 @@ impl SpatialHash {
         let n = x.len();
         self.cell = cell;
         self.inv_cell = 1.0 / cell;
-        self.table_len = (2 * n).max(1);
+        self.table_len = (2 * n).next_power_of_two();
         self.start.clear();
         self.start.resize(self.table_len + 1, 0);
         self.cube.clear();

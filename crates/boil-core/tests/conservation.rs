@@ -1,0 +1,55 @@
+//! Vapour is conserved to the quantum: generated + injected = alive + popped,
+//! whatever merges, pops and caps happen.
+
+mod common;
+use boil_core::Simulation;
+use common::preset;
+
+fn check(sim: &Simulation) {
+    let t = sim.totals();
+    let live: u64 = sim.bubbles().size.iter().map(|&s| s as u64).sum();
+    assert_eq!(t.alive_quanta, live, "alive counter vs the bubbles' sizes at step {}", t.steps);
+    assert_eq!(
+        t.generated_quanta + t.injected_quanta,
+        t.alive_quanta + t.popped_quanta,
+        "vapour balance at step {}",
+        t.steps
+    );
+}
+
+#[test]
+fn vapour_balances_every_step_of_a_rolling_boil() {
+    let mut sim = Simulation::new(preset("default")).unwrap();
+    for _ in 0..240 {
+        sim.step();
+        check(&sim);
+    }
+    let t = sim.totals();
+    assert!(t.merges > 100 && t.popped_bubbles > 10, "too little happened: {t:?}");
+}
+
+#[test]
+fn vapour_balances_at_the_bubble_cap_and_skips_are_counted() {
+    let mut scene = preset("default");
+    scene.bubbles.cap = 300;
+    let mut sim = Simulation::new(scene).unwrap();
+    for _ in 0..200 {
+        sim.step();
+        check(&sim);
+        assert!(sim.bubbles().len() <= 300);
+    }
+    assert!(sim.totals().skipped_generations > 0, "the cap was never reached");
+}
+
+#[test]
+fn injected_bubbles_are_accounted_for() {
+    let mut sim = Simulation::new(preset("default")).unwrap();
+    assert!(sim.add_bubble([0.05, 0.02, 0.05], 40));
+    assert!(!sim.add_bubble([0.05, 0.5, 0.05], 40), "above the water must be refused");
+    assert!(!sim.add_bubble([0.05, 0.02, 0.05], 0), "size 0 must be refused");
+    for _ in 0..120 {
+        sim.step();
+        check(&sim);
+    }
+    assert_eq!(sim.totals().injected_quanta, 40);
+}

@@ -1,0 +1,113 @@
+//! Merging through the spatial hash equals the naive all-pairs reference,
+//! and does not depend on the order bubbles are stored in.
+
+use boil_core::bubbles::{Bubbles, Motion};
+use boil_core::merge::{MergeMethod, Merger};
+use boil_core::{Scene, ATTACHED, FREE};
+use proptest::prelude::*;
+
+/// A random cloud of bubbles in a small box, dense enough to make chains.
+fn cloud(seed: u64, n: usize, spread: f32) -> (Bubbles, Motion) {
+    let scene = Scene::default();
+    let m = Motion::new(&scene);
+    let mut rng = boil_core::rng::Pcg32::new(seed, 9);
+    let mut b = Bubbles::with_capacity(n);
+    for id in 0..n as u32 {
+        let free = rng.next_f32() < 0.5;
+        let y = if free { rng.range_f32(0.0, spread) } else { 0.0 };
+        let p = [rng.range_f32(0.0, spread), y, rng.range_f32(0.0, spread)];
+        let size = 1 + (rng.next_u32() % 40);
+        b.push(&m, p, size, 100.0, if free { FREE } else { ATTACHED }, id * 7 + 3);
+        let i = b.len() - 1;
+        b.vx[i] = rng.range_f32(-0.1, 0.1);
+        b.vy[i] = if free { rng.range_f32(0.0, 0.3) } else { 0.0 };
+        b.vz[i] = rng.range_f32(-0.1, 0.1);
+    }
+    (b, m)
+}
+
+/// The merged state keyed by id, as bits, for order-free comparison.
+fn by_id(b: &Bubbles) -> Vec<(u32, Vec<u32>)> {
+    let mut v: Vec<(u32, Vec<u32>)> = (0..b.len())
+        .filter(|&i| b.kill[i] == 0)
+        .map(|i| {
+            let f = [b.x[i], b.y[i], b.z[i], b.vx[i], b.vy[i], b.vz[i], b.radius[i], b.temp[i], b.age[i]];
+            let mut bits: Vec<u32> = f.iter().map(|x| x.to_bits()).collect();
+            bits.push(b.size[i]);
+            bits.push(b.phase[i] as u32);
+            (b.id[i], bits)
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+fn merged(mut b: Bubbles, m: &Motion, method: MergeMethod) -> (Vec<(u32, Vec<u32>)>, usize) {
+    let mut merger = Merger::default();
+    let n = merger.merge(&mut b, m, 4.0, method);
+    (by_id(&b), n)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn hash_equals_all_pairs(seed in any::<u64>(), n in 2usize..400, spread in 0.005f32..0.08) {
+        let (b, m) = cloud(seed, n, spread);
+        let mut a = Merger::default();
+        let mut h = Merger::default();
+        let pa = a.find_pairs(&b, MergeMethod::AllPairs).to_vec();
+        let ph = h.find_pairs(&b, MergeMethod::Hash).to_vec();
+        prop_assert_eq!(&pa, &ph);
+        prop_assert_eq!(merged(b.clone(), &m, MergeMethod::Hash), merged(b, &m, MergeMethod::AllPairs));
+    }
+
+    #[test]
+    fn result_does_not_depend_on_storage_order(seed in any::<u64>(), n in 2usize..300, rot in 1usize..299) {
+        let (b, m) = cloud(seed, n, 0.02);
+        // The same bubbles stored reversed and rotated.
+        let mut order: Vec<usize> = (0..n).rev().collect();
+        order.rotate_left(rot % n);
+        let mut p = Bubbles::with_capacity(n);
+        for &i in &order {
+            p.push(&m, [b.x[i], b.y[i], b.z[i]], b.size[i], b.temp[i], b.phase[i], b.id[i]);
+            let k = p.len() - 1;
+            p.vx[k] = b.vx[i];
+            p.vy[k] = b.vy[i];
+            p.vz[k] = b.vz[i];
+        }
+        prop_assert_eq!(merged(b, &m, MergeMethod::Hash), merged(p, &m, MergeMethod::Hash));
+    }
+}
+
+#[test]
+fn a_chain_merges_in_one_step_and_conserves_size() {
+    let scene = Scene::default();
+    let m = Motion::new(&scene);
+    let mut b = Bubbles::with_capacity(3);
+    // Radius of a one-quantum attached bubble is c2 = 1 mm: A–B and B–C touch
+    // (1.9 mm apart), A–C do not (3.8 mm).
+    for (k, x) in [0.0100f32, 0.0119, 0.0138].iter().enumerate() {
+        b.push(&m, [*x, 0.0, 0.01], 1, 100.0, ATTACHED, k as u32);
+    }
+    let mut merger = Merger::default();
+    assert_eq!(merger.merge(&mut b, &m, 4.0, MergeMethod::Hash), 2);
+    b.compact();
+    assert_eq!(b.len(), 1);
+    assert_eq!(b.size[0], 3);
+    assert_eq!(b.id[0], 0, "the merged bubble keeps the smallest id");
+    assert!((b.x[0] - 0.0119).abs() < 1e-6, "size-weighted centre, got {}", b.x[0]);
+}
+
+#[test]
+fn the_merge_kick_points_towards_the_smaller_bubble() {
+    let scene = Scene::default();
+    let m = Motion::new(&scene);
+    let mut b = Bubbles::with_capacity(2);
+    b.push(&m, [0.010, 0.0, 0.01], 8, 100.0, ATTACHED, 0);
+    b.push(&m, [0.0125, 0.0, 0.01], 1, 100.0, ATTACHED, 1);
+    let mut merger = Merger::default();
+    merger.merge(&mut b, &m, 4.0, MergeMethod::Hash);
+    assert!(b.vx[0] > 0.0, "the smaller bubble lies at +x, kick {}", b.vx[0]);
+    assert_eq!(b.vy[0], 0.0, "attached bubbles stay on the floor");
+}
