@@ -31,6 +31,11 @@ pub enum Command {
     /// Time the step on the benchmark scenes, fast paths against the naive
     /// references.
     Bench(BenchArgs),
+    /// Ray-trace a scene's frames with POV-Ray and encode them as an MP4.
+    Render(crate::offline::args::RenderArgs),
+    /// Write caches for animation tools: OBJ/PLY surfaces, PLY bubble
+    /// points, one USD layer.
+    Export(crate::offline::args::ExportArgs),
 }
 
 /// `boil scene ...`

@@ -8,6 +8,7 @@ mod cli;
 mod error;
 mod frames;
 mod npy;
+mod offline;
 mod output;
 mod progress;
 mod run;
@@ -30,6 +31,8 @@ fn main() {
         Command::Scenes => scenes_cmd::list(),
         Command::Scene { command: SceneCommand::Show { name } } => scenes_cmd::show(&name),
         Command::Bench(args) => bench::bench(&args),
+        Command::Render(args) => offline::render::render(&args),
+        Command::Export(args) => offline::export::export(&args),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");

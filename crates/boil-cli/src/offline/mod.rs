@@ -1,0 +1,22 @@
+//! Offline output: ray-traced frames and video (`boil render`), caches for
+//! animation tools (`boil export`) and charts of a run (`boil plot`).
+//!
+//! Everything here reads the core through [`snapshot::Snapshot`], a copy of
+//! one frame's surface and bubbles, taken at the times of
+//! [`crate::frames::FrameClock`].
+
+pub mod args;
+pub mod export;
+pub mod export_obj;
+pub mod export_ply;
+pub mod export_usda;
+pub mod ffmpeg;
+pub mod heightfield;
+pub mod mesh;
+pub mod povray;
+pub mod povray_scene;
+pub mod quality;
+pub mod render;
+pub mod render_dir;
+pub mod snapshot;
+pub mod tools;

@@ -1,0 +1,255 @@
+//! `boil render`: scene → simulation → POV-Ray frame files → povray (frames
+//! in parallel) → ffmpeg → MP4.
+//!
+//! The simulation runs on the calling thread and hands each frame's files
+//! to a pool of povray workers through a short queue, so simulating and
+//! writing overlap with rendering. Finished frames survive an interruption
+//! (see [`super::render_dir`]).
+
+use super::args::RenderArgs;
+use super::povray::PovrayJob;
+use super::render_dir::{self, frame_png};
+use super::snapshot::{self, Snapshot};
+use super::{ffmpeg, heightfield, povray_scene, tools};
+use crate::error::{Error, Result};
+use crate::frames::{self, FrameClock};
+use crate::output;
+use boil_core::Simulation;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{mpsc, Mutex};
+use std::time::Instant;
+
+/// Where the time of a render went [s].
+#[derive(Clone, Debug, Default)]
+pub struct Timings {
+    /// Stepping the simulation.
+    pub simulate: f64,
+    /// Writing height images and frame files.
+    pub write: f64,
+    /// From the first frame handed to povray to the last one finished.
+    pub render: f64,
+    /// Sum over frames of each povray run's wall time.
+    pub render_per_frame_sum: f64,
+    /// Frames rendered in this run (not resumed).
+    pub rendered: usize,
+    /// ffmpeg.
+    pub encode: f64,
+}
+
+/// Runs the command.
+pub fn render(args: &RenderArgs) -> Result<()> {
+    let povray = tools::find(&tools::POVRAY)?;
+    let ffmpeg_exe = tools::find(&tools::FFMPEG)?;
+    if args.out.exists() && !args.force {
+        return Err(Error(format!("{} already exists; pass --force to replace it", args.out.display())));
+    }
+    if args.out.is_dir() {
+        return Err(Error(format!("{} is a folder; -o names the MP4 file to write", args.out.display())));
+    }
+    let scene = crate::scene_arg::load(args.sim.scene.as_deref(), args.sim.seed)?;
+    let clock = FrameClock::new(args.sim.seconds, args.sim.fps, scene.time.dt);
+    let frames_dir = match &args.keep_frames {
+        Some(d) => d.clone(),
+        None => sibling(&args.out, ".frames"),
+    };
+    let settings = render_dir::settings(
+        &scene.to_toml_string(),
+        args.sim.fps,
+        args.start,
+        &args.size.to_string(),
+        args.quality.name(),
+    );
+    let pov_dir = render_dir::open(&frames_dir, &settings, args.force)?;
+    output::write_atomic(&pov_dir.join(povray_scene::STATIC_NAME), povray_scene::STATIC_INC.as_bytes())?;
+    output::write_atomic(
+        &pov_dir.join(povray_scene::SCENE_NAME),
+        povray_scene::scene_include(&scene, args.quality).as_bytes(),
+    )?;
+
+    let done = (0..clock.frames).filter(|&k| render_dir::is_done(&frames_dir, k)).count();
+    if done > 0 {
+        eprintln!("resuming: {done} of {} frames already rendered in {}", clock.frames, frames_dir.display());
+    }
+    let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
+    let jobs = args.jobs.map(|j| j as usize).unwrap_or(cores).max(1);
+    let job = PovrayJob {
+        exe: &povray,
+        dir: &pov_dir,
+        size: args.size,
+        quality: args.quality,
+        threads: (cores / jobs).max(1),
+    };
+    let bar = crate::progress::bar(clock.frames as u64, "frames");
+    bar.set_position(done as u64);
+    bar.reset_eta();
+
+    let started = Instant::now();
+    let mut t = render_frames(args, scene, &clock, &frames_dir, &job, jobs, &bar)?;
+    bar.finish_and_clear();
+
+    let tmp = output::tmp_path(&args.out);
+    if let Some(parent) = args.out.parent().filter(|p| !p.as_os_str().is_empty()) {
+        output::create_dir(parent)?;
+    }
+    let enc = Instant::now();
+    ffmpeg::encode(&ffmpeg_exe, &frames_dir, render_dir::FRAME_PATTERN, args.sim.fps, &tmp).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        Error(format!("encoding {} failed: {e}", args.out.display()))
+    })?;
+    std::fs::rename(&tmp, &args.out).map_err(|e| crate::error::io("cannot finish writing", &args.out, e))?;
+    t.encode = enc.elapsed().as_secs_f64();
+    if args.keep_frames.is_none() {
+        render_dir::remove(&frames_dir, clock.frames)?;
+    }
+    report(args, &clock, &t, started.elapsed().as_secs_f64(), jobs, job.threads);
+    Ok(())
+}
+
+/// A frame ready for povray: its number and scene file name.
+struct Task {
+    k: usize,
+    scene: String,
+}
+
+/// Simulates every frame, writes the unfinished ones and renders them on
+/// `jobs` workers.
+fn render_frames(
+    args: &RenderArgs,
+    scene: boil_core::Scene,
+    clock: &FrameClock,
+    frames_dir: &Path,
+    job: &PovrayJob<'_>,
+    jobs: usize,
+    bar: &indicatif::ProgressBar,
+) -> Result<Timings> {
+    let mut sim = Simulation::new(scene)?;
+    let mut t = Timings::default();
+    let failed = AtomicBool::new(false);
+    let first_error: Mutex<Option<String>> = Mutex::new(None);
+    let per_frame = Mutex::new((0.0f64, 0usize));
+    let (tx, rx) = mpsc::sync_channel::<Task>(2 * jobs);
+    let rx = Mutex::new(rx);
+    let quiet_bar = bar.is_hidden();
+    let mut render_start: Option<Instant> = None;
+
+    let produce = std::thread::scope(|s| -> Result<()> {
+        for _ in 0..jobs {
+            s.spawn(|| loop {
+                let task = match rx.lock().map(|r| r.recv()) {
+                    Ok(Ok(task)) => task,
+                    _ => break,
+                };
+                if failed.load(Ordering::Relaxed) {
+                    continue;
+                }
+                let t0 = Instant::now();
+                match render_one(job, frames_dir, &task) {
+                    Ok(()) => {
+                        let secs = t0.elapsed().as_secs_f64();
+                        if let Ok(mut p) = per_frame.lock() {
+                            p.0 += secs;
+                            p.1 += 1;
+                        }
+                        bar.inc(1);
+                        if quiet_bar {
+                            eprintln!("frame {} of {} rendered in {secs:.2} s", task.k, clock.frames);
+                        }
+                    }
+                    Err(e) => {
+                        failed.store(true, Ordering::Relaxed);
+                        if let Ok(mut slot) = first_error.lock() {
+                            slot.get_or_insert(e);
+                        }
+                    }
+                }
+            });
+        }
+        let sim_clock = Instant::now();
+        let mut in_callback = 0.0;
+        snapshot::preroll(&mut sim, args.start);
+        let result = frames::drive(&mut sim, clock, |k, sim, _| -> Result<()> {
+            let cb = Instant::now();
+            if failed.load(Ordering::Relaxed) {
+                return Err(Error("stopped after a failed frame".into()));
+            }
+            if !render_dir::is_done(frames_dir, k) {
+                let w = Instant::now();
+                let scene = write_frame(job.dir, &Snapshot::take(sim, k))?;
+                t.write += w.elapsed().as_secs_f64();
+                render_start.get_or_insert_with(Instant::now);
+                tx.send(Task { k, scene }).map_err(|_| Error("the render workers stopped".into()))?;
+            }
+            in_callback += cb.elapsed().as_secs_f64();
+            Ok(())
+        });
+        t.simulate = sim_clock.elapsed().as_secs_f64() - in_callback;
+        drop(tx);
+        result
+    });
+    if let Some(e) = first_error.into_inner().ok().flatten() {
+        return Err(Error(e));
+    }
+    produce?;
+    t.render = render_start.map(|s| s.elapsed().as_secs_f64()).unwrap_or(0.0);
+    let (sum, n) = per_frame.into_inner().unwrap_or_default();
+    t.render_per_frame_sum = sum;
+    t.rendered = n;
+    Ok(t)
+}
+
+/// Writes frame `snap`'s height image and scene file into `pov_dir`;
+/// returns the scene's file name.
+fn write_frame(pov_dir: &Path, snap: &Snapshot) -> Result<String> {
+    let img = heightfield::encode(snap).map_err(Error)?;
+    let height = format!("height_{:06}.png", snap.index);
+    output::write_atomic(&pov_dir.join(&height), &img.png)?;
+    let scene = format!("frame_{:06}.pov", snap.index);
+    output::write_atomic(&pov_dir.join(&scene), povray_scene::frame_sdl(snap, &height, &img).as_bytes())?;
+    Ok(scene)
+}
+
+/// Renders one frame to a temporary name and renames it when povray has
+/// succeeded.
+fn render_one(job: &PovrayJob<'_>, frames_dir: &Path, task: &Task) -> std::result::Result<(), String> {
+    let final_path = frames_dir.join(frame_png(task.k));
+    // povray insists on a .png ending; render_dir clears stale ones.
+    let tmp = frames_dir.join(render_dir::partial_png(task.k));
+    // povray runs in pov/, one level below the frames.
+    let tmp_rel = format!("../{}", tmp.file_name().unwrap_or_default().to_string_lossy());
+    let fail = |msg: String| {
+        format!("frame {} failed to render ({}):\n{msg}", task.k, job.dir.join(&task.scene).display())
+    };
+    job.render(&task.scene, &tmp_rel).map_err(fail)?;
+    if !tmp.is_file() {
+        return Err(fail(format!("povray succeeded but wrote no image at {}", tmp.display())));
+    }
+    std::fs::rename(&tmp, &final_path).map_err(|e| fail(format!("cannot rename {}: {e}", tmp.display())))
+}
+
+/// `path` with `suffix` appended to its file name.
+fn sibling(path: &Path, suffix: &str) -> PathBuf {
+    let mut name = path.file_name().unwrap_or_default().to_os_string();
+    name.push(suffix);
+    path.with_file_name(name)
+}
+
+fn report(args: &RenderArgs, clock: &FrameClock, t: &Timings, total: f64, jobs: usize, threads: usize) {
+    let per = if t.rendered > 0 { t.render / t.rendered as f64 } else { 0.0 };
+    eprintln!(
+        "{} frames at {} ({}) written to {} in {total:.1} s",
+        clock.frames,
+        args.size,
+        args.quality,
+        args.out.display()
+    );
+    eprintln!(
+        "  simulate {:.2} s, scene files {:.2} s, render {:.1} s ({} frames, {per:.2} s/frame wall, {:.2} s/frame per povray; {jobs} jobs x {threads} threads), encode {:.2} s",
+        t.simulate,
+        t.write,
+        t.render,
+        t.rendered,
+        if t.rendered > 0 { t.render_per_frame_sum / t.rendered as f64 } else { 0.0 },
+        t.encode
+    );
+}
