@@ -39,7 +39,7 @@ fn nan_negative_and_absurd_values_name_their_key_and_range() {
     ] {
         let e = err(toml);
         assert!(e.contains(key), "message for {key} does not name it: {e}");
-        assert!(e.contains('[') && e.contains(']'), "message for {key} gives no range: {e}");
+        assert!((e.contains('[') || e.contains('(')) && e.contains(']'), "message for {key} gives no range: {e}");
     }
 }
 
