@@ -1,0 +1,137 @@
+// The viewer's controller: one simulation, its scene (as the panel edits
+// it), the renderer and the fixed-step loop. Parameter changes go to the
+// core live (Simulation::set_scene) when they can; a change of container,
+// grids or seed builds a new simulation.
+import { type BoilModule, STAT, type Simulation } from "./sim";
+import { FixedStep, STEP_BUDGET_MS } from "./loop";
+import type { ViewOptions, ViewRenderer } from "./render/renderer";
+import { type SceneJson } from "./scene";
+import { toToml } from "./toml";
+
+/** Mean of the last steps' wall time is over this many steps. */
+const STEP_MS_WINDOW = 30;
+
+export class App {
+  sim: Simulation;
+  scene: SceneJson;
+  paused = false;
+  readonly loop: FixedStep;
+  view: ViewOptions = { surface: "fine", paperMode: false, floorColorMap: false, heightScale: 1 };
+  /** Mean wall time of one step [ms] over the last STEP_MS_WINDOW steps. */
+  stepMs = 0;
+  private stepMsSum = 0;
+  private stepMsCount = 0;
+  private readonly listeners: (() => void)[] = [];
+
+  constructor(private readonly module: BoilModule, readonly renderer: ViewRenderer, toml: string) {
+    this.sim = module.create(toml);
+    this.scene = this.sim.sceneJson() as SceneJson;
+    this.loop = new FixedStep(this.scene.time.dt);
+    this.attach(true);
+  }
+
+  /** Called after a new simulation is built (the panel refreshes). */
+  onRebuild(f: () => void): void {
+    this.listeners.push(f);
+  }
+
+  private attach(frame: boolean): void {
+    this.renderer.setScene({ sim: this.sim, burners: this.scene.heat_sources, tBoil: this.scene.floor.t_boil }, frame);
+    this.renderer.apply(this.view);
+    this.applyMethods();
+  }
+
+  private applyMethods(): void {
+    this.sim.setMethods({ upsample: this.view.surface === "fine", normals: this.view.surface === "fine" });
+  }
+
+  /** Replaces the simulation by one built from TOML (throws SceneRejected, keeping the old one). */
+  load(toml: string): void {
+    const next = this.module.create(toml);
+    this.sim.free();
+    this.sim = next;
+    this.scene = this.sim.sceneJson() as SceneJson;
+    this.loop.dt = this.scene.time.dt;
+    this.loop.clear();
+    this.attach(true);
+    for (const f of this.listeners) f();
+  }
+
+  /** Restarts the current scene from its initial state. */
+  reset(): void {
+    const next = this.module.create(toToml(this.scene));
+    this.sim.free();
+    this.sim = next;
+    this.loop.clear();
+    this.attach(false);
+  }
+
+  /** Sends the edited scene to the core: live if possible, else a new simulation. Throws SceneRejected. */
+  commitScene(needsRebuild: boolean): void {
+    const toml = toToml(this.scene);
+    if (needsRebuild) {
+      const next = this.module.create(toml);
+      this.sim.free();
+      this.sim = next;
+      this.attach(false);
+    } else {
+      this.sim.setScene(toml);
+      this.renderer.updateBurners(this.scene.heat_sources, this.scene.floor.t_boil);
+    }
+    this.loop.dt = this.scene.time.dt;
+  }
+
+  setView(v: Partial<ViewOptions>): void {
+    const surfaceChanged = v.surface !== undefined && v.surface !== this.view.surface;
+    this.view = { ...this.view, ...v };
+    this.renderer.apply(this.view);
+    if (surfaceChanged) this.applyMethods();
+  }
+
+  /** Takes n steps, timing each from JS (the core's phase timers read zero in wasm). Stops early past the budget. */
+  step(n: number, budgetMs = Number.POSITIVE_INFINITY): number {
+    const start = performance.now();
+    let taken = 0;
+    while (taken < n) {
+      const t0 = performance.now();
+      this.sim.step(1);
+      const ms = performance.now() - t0;
+      taken++;
+      this.stepMsSum += ms;
+      if (++this.stepMsCount >= STEP_MS_WINDOW) {
+        this.stepMs = this.stepMsSum / this.stepMsCount;
+        this.stepMsSum = 0;
+        this.stepMsCount = 0;
+      } else if (this.stepMs === 0) {
+        this.stepMs = ms;
+      }
+      if (performance.now() - start > budgetMs) break;
+    }
+    return taken;
+  }
+
+  /** One display frame: due steps (unless paused), then draw. */
+  frame(now: number): void {
+    const due = this.loop.due(now);
+    if (!this.paused && due > 0) {
+      const taken = this.step(due, STEP_BUDGET_MS);
+      if (taken < due) this.loop.clear();
+    }
+    this.renderer.render();
+  }
+
+  dropPebble(x: number, z: number, size: number): boolean {
+    return this.sim.dropPebble(x, z, size);
+  }
+
+  stats(): { time: number; attached: number; free: number; waves: number; steps: number } {
+    const s = this.sim.stats();
+    return {
+      time: s[STAT.time]!,
+      attached: s[STAT.bubblesAttached]!,
+      free: s[STAT.bubblesFree]!,
+      waves: s[STAT.waves]!,
+      steps: s[STAT.steps]!,
+    };
+  }
+}
