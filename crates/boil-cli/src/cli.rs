@@ -36,6 +36,8 @@ pub enum Command {
     /// Write caches for animation tools: OBJ/PLY surfaces, PLY bubble
     /// points, one USD layer.
     Export(crate::offline::args::ExportArgs),
+    /// Serve the live web viewer on 127.0.0.1 and print its URL.
+    View(crate::view::ViewArgs),
 }
 
 /// `boil scene ...`

@@ -14,6 +14,7 @@ mod progress;
 mod run;
 mod scene_arg;
 mod scenes_cmd;
+mod view;
 
 use clap::Parser;
 use cli::{Cli, Command, SceneCommand};
@@ -33,6 +34,7 @@ fn main() {
         Command::Bench(args) => bench::bench(&args),
         Command::Render(args) => offline::render::render(&args),
         Command::Export(args) => offline::export::export(&args),
+        Command::View(args) => view::view(&args),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");

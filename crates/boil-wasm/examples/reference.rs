@@ -42,7 +42,8 @@ fn run() -> Result<(), String> {
     let mut w = WasmSim::from_toml(preset.toml).map_err(|e| e.to_string())?;
     w.step(steps);
     if let Some(path) = out {
-        let mut f = std::io::BufWriter::new(std::fs::File::create(&path).map_err(|e| format!("{path}: {e}"))?);
+        let mut f =
+            std::io::BufWriter::new(std::fs::File::create(&path).map_err(|e| format!("{path}: {e}"))?);
         dump::write_sections(&mut f, &dump::sections(&w)).map_err(|e| format!("{path}: {e}"))?;
     }
     if bench {

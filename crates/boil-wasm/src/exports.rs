@@ -79,7 +79,8 @@ pub extern "C" fn boil_presets() {
     let list: Vec<_> = presets::PRESETS
         .iter()
         .map(|p| {
-            let description = boil_core::Scene::from_toml_str(p.toml).map(|s| s.description).unwrap_or_default();
+            let description =
+                boil_core::Scene::from_toml_str(p.toml).map(|s| s.description).unwrap_or_default();
             serde_json::json!({ "name": p.name, "description": description })
         })
         .collect();
@@ -172,7 +173,13 @@ pub unsafe extern "C" fn boil_sim_set_scene(h: *mut WasmSim, ptr: *const u8, len
 /// # Safety
 /// `h` must be a live handle.
 #[no_mangle]
-pub unsafe extern "C" fn boil_sim_set_methods(h: *mut WasmSim, upsample: u8, normals: u8, naive_merge: u8, naive_waves: u8) {
+pub unsafe extern "C" fn boil_sim_set_methods(
+    h: *mut WasmSim,
+    upsample: u8,
+    normals: u8,
+    naive_merge: u8,
+    naive_waves: u8,
+) {
     sim(h).set_methods(upsample != 0, normals != 0, naive_merge != 0, naive_waves != 0);
 }
 
