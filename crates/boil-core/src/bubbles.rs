@@ -142,6 +142,15 @@ impl Bubbles {
         self.kill.push(0);
     }
 
+    /// Adds one quantum generated at `temp` [°C] to bubble `i`.
+    pub fn grow(&mut self, i: usize, m: &Motion, temp: f32) {
+        let s = self.size[i] as f32;
+        self.temp[i] = (self.temp[i] * s + temp) / (s + 1.0);
+        self.size[i] += 1;
+        self.cbrt_size[i] = maths::cbrt(self.size[i] as f32);
+        self.radius[i] = m.radius(self.y[i], self.cbrt_size[i]);
+    }
+
     /// Total size of the live bubbles [quanta].
     pub fn total_quanta(&self) -> u64 {
         self.size.iter().map(|&s| s as u64).sum()

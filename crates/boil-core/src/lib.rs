@@ -36,6 +36,7 @@ pub mod floor;
 pub mod hash;
 pub mod maths;
 pub mod merge;
+pub mod nucleation;
 mod par;
 pub mod presets;
 pub mod reflect;

@@ -171,7 +171,8 @@ pub struct Waves {
     /// Default 0.02, range (0, 10].
     pub tau_0: f32,
     /// A wave retires when its height falls below h_min [m].
-    /// Default 2e-5, range [0, 1].
+    /// Default 1.3e-4 (a ring of a typical 14-quantum pop then lives about
+    /// a second and crosses the pot once), range [0, 1].
     pub h_min: f32,
     /// Wall reflection order: 0 none, 1 the paper's ghost cells (images across
     /// each wall and corner), n: images up to n container widths away.
@@ -262,7 +263,7 @@ impl Default for Bubbles {
 
 impl Default for Waves {
     fn default() -> Self {
-        Waves { k_h: 6e-5, k_w: 2.2e-3, c_w: 0.22, tau_0: 0.02, h_min: 2e-5, reflection_order: 1, cap: 4000 }
+        Waves { k_h: 6e-5, k_w: 2.2e-3, c_w: 0.22, tau_0: 0.02, h_min: 1.3e-4, reflection_order: 1, cap: 4000 }
     }
 }
 

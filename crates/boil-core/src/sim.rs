@@ -2,7 +2,8 @@
 //! step. Front ends read the results through the views of [`crate::view`].
 //!
 //! One [`Simulation::step`] advances exactly `dt`:
-//! 1. floor: heat, generate bubbles at cells ≥ t_boil, diffuse (§3.1);
+//! 1. floor: heat, generate bubbles at cells ≥ t_boil (or feed the attached
+//!    bubble already there, see [`crate::nucleation`]), diffuse (§3.1);
 //! 2. merge touching bubbles, floor and rising alike (§3.2.2);
 //! 3. detach bubbles over s_detach, rise, walls, pop at the surface (§3.2.1,
 //!    §3.2.3); each pop launches a wave (§4.1);
@@ -15,6 +16,7 @@ use crate::bubbles::{Bubbles, Motion};
 use crate::floor::FloorGrid;
 pub use crate::merge::MergeMethod;
 use crate::merge::Merger;
+use crate::nucleation::FloorIndex;
 use crate::rng::Pcg32;
 use crate::scene::{Scene, SceneError};
 use crate::stats::{Phase, StepStats, Stopwatch, Totals};
@@ -57,6 +59,8 @@ pub struct Simulation {
     floor: FloorGrid,
     bubbles: Bubbles,
     merger: Merger,
+    floor_index: FloorIndex,
+    gen_ok: Vec<u8>,
     waves: Waves,
     grid: Grid,
     heights: Vec<f32>,
@@ -93,6 +97,8 @@ impl Simulation {
             floor,
             bubbles: Bubbles::with_capacity(scene.bubbles.cap as usize),
             merger: Merger::default(),
+            floor_index: FloorIndex::default(),
+            gen_ok: Vec::new(),
             waves: Waves::default(),
             grid,
             heights: vec![0.0; grid.nx * grid.nz],
@@ -282,22 +288,37 @@ impl Simulation {
         // 1. Floor (§3.1, §3.2.1).
         let f = &self.scene.floor;
         self.floor.heat_and_find_boiling(dt, f.t_initial, f.loss_rate, f.t_boil);
-        let room = (self.scene.bubbles.cap as usize).saturating_sub(self.bubbles.len());
-        let spawned = self.floor.generated.len().min(room);
-        for k in 0..spawned {
+        let (nx, nz, dx, dz) = (self.floor.nx, self.floor.nz, self.floor.dx, self.floor.dz);
+        self.floor_index.build(&self.bubbles, nx, nz, dx, dz);
+        let cap = self.scene.bubbles.cap as usize;
+        self.gen_ok.clear();
+        for k in 0..self.floor.generated.len() {
             let cell = self.floor.generated[k] as usize;
-            let (ix, iz) = (cell % self.floor.nx, cell / self.floor.nx);
-            let x = (ix as f32 + self.rng.next_f32()) * self.floor.dx;
-            let z = (iz as f32 + self.rng.next_f32()) * self.floor.dz;
+            let (ix, iz) = (cell % nx, cell / nx);
+            // PAPER: §3.2.1, a bubble at a random place within the cell.
+            let x = (ix as f32 + self.rng.next_f32()) * dx;
+            let z = (iz as f32 + self.rng.next_f32()) * dz;
             let temp = self.floor.heated()[cell];
-            self.bubbles.push(&m, [x, 0.0, z], 1, temp, ATTACHED, self.next_id);
-            self.next_id = self.next_id.wrapping_add(1);
+            let ok = if let Some(i) = self.floor_index.covering(&self.bubbles, x, z) {
+                self.bubbles.grow(i, &m, temp);
+                st.fed += 1;
+                true
+            } else if self.bubbles.len() < cap {
+                self.bubbles.push(&m, [x, 0.0, z], 1, temp, ATTACHED, self.next_id);
+                self.next_id = self.next_id.wrapping_add(1);
+                st.generated += 1;
+                true
+            } else {
+                st.skipped += 1;
+                false
+            };
+            self.gen_ok.push(ok as u8);
         }
-        st.generated = spawned;
-        st.skipped = self.floor.generated.len() - spawned;
-        self.floor.diffuse_and_cool(f.a as usize, f.t_gen, |k| k < spawned);
-        self.totals.generated_quanta += spawned as u64;
-        self.totals.alive_quanta += spawned as u64;
+        let gen_ok = &self.gen_ok;
+        self.floor.diffuse_and_cool(f.a as usize, f.t_gen, |k| gen_ok[k] != 0);
+        let quanta = (st.generated + st.fed) as u64;
+        self.totals.generated_quanta += quanta;
+        self.totals.alive_quanta += quanta;
         self.totals.skipped_generations += st.skipped as u64;
         st.phase_seconds[Phase::Floor as usize] = clock.lap();
 
