@@ -123,14 +123,20 @@ intersection {
   }
 }
 // The heated part of the inner floor glows faintly through the water.
+// Inside the pot the steel is not a mirror: reflected rays under water would
+// go through the surface and every bubble again, for about twice the render
+// time and no visible gain.
+#declare Boil_Steel_Inside = texture {
+  Boil_Steel
+  finish { ambient 0 diffuse 0.6 specular 0.35 roughness 0.06 metallic reflection 0 }
+}
 #declare Boil_Floor = texture {
   object {
     intersection { object { Boil_Heat_Region } plane { y, 0.001 } }
-    texture { Boil_Steel }
+    texture { Boil_Steel_Inside }
     texture {
       pigment { color rgb <0.62, 0.56, 0.53> }
-      finish { ambient 0 diffuse 0.55 emission <0.045, 0.01, 0.0> specular 0.35 roughness 0.06
-               reflection { 0.12, 0.25 metallic } metallic }
+      finish { ambient 0 diffuse 0.6 emission <0.045, 0.01, 0.0> specular 0.35 roughness 0.06 metallic }
     }
   }
 }
@@ -202,6 +208,11 @@ intersection {
   interior { ior IOR_Air }
 }
 
+// The bubbles of a frame: a union of spheres given by the frame file.
+#macro Boil_Bubbles(Spheres)
+  object { Spheres material { Boil_Bubble_Material } no_shadow }
+#end
+
 // The water body: the surface height field closed by a box down to the
 // floor, merged so that refraction sees one interface. The height field's
 // unit box is padded half a node past the walls (see heightfield.rs).
@@ -210,5 +221,8 @@ intersection {
     height_field { png File smooth scale Scale translate Translate }
     box { <-Boil_Wall / 2, -0.0005, -Boil_Wall / 2>, <Boil_W + Boil_Wall / 2, Box_Top, Boil_L + Boil_Wall / 2> }
     material { Boil_Water_Material }
+    // Clear water casts no shadow worth its cost (a shadow ray would test
+    // the height field and every bubble).
+    no_shadow
   }
 #end

@@ -83,15 +83,15 @@ fn write_bubbles(s: &mut String, snap: &Snapshot) {
     match spheres.len() {
         0 => {}
         1 => {
-            let _ = writeln!(s, "object {{ {} material {{ Boil_Bubble_Material }} }}", spheres[0]);
+            let _ = writeln!(s, "Boil_Bubbles({})", spheres[0]);
         }
         _ => {
-            s.push_str("union {\n");
+            s.push_str("Boil_Bubbles(union {\n");
             for sp in &spheres {
                 s.push_str(sp);
                 s.push('\n');
             }
-            s.push_str("material { Boil_Bubble_Material }\n}\n");
+            s.push_str("})\n");
         }
     }
 }
@@ -134,6 +134,6 @@ mod tests {
         snap.bubbles = vec![b, BubbleRec { id: 1, ..b }];
         let two = frame_sdl(&snap, "f.png", &img);
         assert_eq!(two.matches("sphere{").count(), 2);
-        assert!(two.contains("union {") && two.starts_with("#version 3.7;\n// boil: frame 3"));
+        assert!(two.contains("Boil_Bubbles(union {") && two.starts_with("#version 3.7;\n// boil: frame 3"));
     }
 }

@@ -33,7 +33,7 @@ impl Quality {
     pub fn povray_args(self) -> &'static [&'static str] {
         match self {
             Quality::Draft => &["-A"],
-            Quality::Final | Quality::Radiosity => &["+A0.3", "+AM2", "+R3"],
+            Quality::Final | Quality::Radiosity => &["+A0.3", "+AM1", "+R3"],
         }
     }
 
