@@ -102,7 +102,7 @@ async function start(): Promise<void> {
     if (params.test) renderer.render();
   }).observe(canvas);
 
-  installTestHook(app);
+  installTestHook(app, () => readouts.frame(performance.now()));
   document.body.dataset["state"] = "running";
   if (params.test) {
     renderer.render();

@@ -3,7 +3,7 @@
 // on the frame rate. Read-only views of the state are copied into plain
 // objects here.
 import type { App } from "./app";
-import { BUBBLE } from "./sim";
+import { BUBBLE, STAT } from "./sim";
 
 export interface BubbleSummary {
   count: number;
@@ -19,7 +19,7 @@ export interface TestHook {
   quality: string;
   step(n: number): void;
   render(): void;
-  stats(): ReturnType<App["stats"]> & { launched: number };
+  stats(): ReturnType<App["stats"]> & { launched: number; generated: number };
   bubbles(): BubbleSummary;
   setHeat(watts: number): void;
   /** Client pixel of container point (x, y, z) [m]. */
@@ -33,7 +33,7 @@ declare global {
   }
 }
 
-export function installTestHook(app: App): TestHook {
+export function installTestHook(app: App, afterRender: () => void): TestHook {
   const hook: TestHook = {
     ready: true,
     error: null,
@@ -41,8 +41,11 @@ export function installTestHook(app: App): TestHook {
     step: (n) => {
       app.step(n);
     },
-    render: () => app.renderer.render(),
-    stats: () => ({ ...app.stats(), launched: app.sim.stats()[22]! }),
+    render: () => {
+      app.renderer.render();
+      afterRender();
+    },
+    stats: () => ({ ...app.stats(), waves: app.sim.waveCount(), launched: app.sim.stats()[STAT.wavesLaunched]!, generated: app.sim.stats()[STAT.generatedQuanta]! }),
     bubbles: () => {
       const n = app.sim.bubbleCount();
       const y = app.sim.bubbleF32(BUBBLE.y);

@@ -69,6 +69,9 @@ export class Panel {
     runF.add({ reset: () => app.reset() }, "reset").name("reset");
     runF.add(this.run, "speed", 0.1, 2, 0.05).name("speed").onChange((v: number) => (app.loop.speed = v));
     runF.add(this.run, "stepsPerFrame", 1, 16, 1).name("max steps / frame").onChange((v: number) => (app.loop.maxSteps = v));
+    scene.close();
+    water.close();
+    if (window.innerHeight < 700) runF.close();
 
     const view = g.addFolder("View");
     const v = { ...app.view, bspline: app.view.surface === "fine" };

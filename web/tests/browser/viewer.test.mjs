@@ -1,0 +1,209 @@
+// The viewer in a real browser: Debian's Chromium, headless, WebGL2 on
+// SwiftShader, driven by playwright-core. Nothing here depends on the frame
+// rate: pages open with ?test=1 (no animation loop) and the tests step the
+// simulation and render through the page's hook (window.boil).
+//
+// Server: $BOIL_VIEW_URL if set (e.g. a running `boil view`), else
+// `$BOIL_BIN view --port 0` if BOIL_BIN is set, else a static server for
+// web/dist. Screenshots of each run go to web/tests/screenshots/run-<time>/.
+import { after, before, test } from "node:test";
+import assert from "node:assert/strict";
+import { spawn } from "node:child_process";
+import { mkdirSync } from "node:fs";
+import { dirname, join, resolve } from "node:path";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+import { serveDist } from "./server.mjs";
+
+const web = resolve(dirname(fileURLToPath(import.meta.url)), "../..");
+const shots = join(web, "tests", "screenshots", `run-${new Date().toISOString().replace(/[:.]/g, "-").slice(0, 19)}`);
+const CHROMIUM_FLAGS = [
+  "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+  "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+];
+const VIEWPORT = { width: 960, height: 540 };
+
+let browser;
+let base;
+let stopServer = () => {};
+const consoleErrors = [];
+
+async function startServer() {
+  if (process.env.BOIL_VIEW_URL) return process.env.BOIL_VIEW_URL.replace(/\?.*$/, "");
+  if (process.env.BOIL_BIN) {
+    const child = spawn(process.env.BOIL_BIN, ["view", "--port", "0", "--dist", join(web, "dist")], { stdio: ["ignore", "pipe", "inherit"] });
+    stopServer = () => child.kill();
+    const url = await new Promise((ok, fail) => {
+      let out = "";
+      child.stdout.on("data", (d) => {
+        out += d;
+        const m = out.match(/http:\/\/127\.0\.0\.1:\d+\//);
+        if (m) ok(m[0]);
+      });
+      child.on("exit", (c) => fail(new Error(`boil view exited with ${c}`)));
+    });
+    return url;
+  }
+  const { server, url } = await serveDist(join(web, "dist"));
+  stopServer = () => server.close();
+  return url;
+}
+
+before(async () => {
+  mkdirSync(shots, { recursive: true });
+  base = await startServer();
+  browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium", args: CHROMIUM_FLAGS });
+  console.log(`# page ${base}; screenshots in ${shots}`);
+});
+
+after(async () => {
+  await browser?.close();
+  stopServer();
+});
+
+async function open(query) {
+  const page = await browser.newPage({ viewport: VIEWPORT });
+  page.on("console", (m) => {
+    if (m.type() === "error") consoleErrors.push(`${query}: ${m.text()}`);
+  });
+  page.on("pageerror", (e) => consoleErrors.push(`${query}: ${e.message}`));
+  page.on("requestfailed", (r) => consoleErrors.push(`${query}: request failed ${r.url()}`));
+  await page.goto(base + query);
+  await page.waitForFunction(() => window.boil?.ready === true || document.body.dataset.state === "error", null, { timeout: 60_000 });
+  return page;
+}
+
+/** RGBA pixels of a canvas region (the page keeps its drawing buffer in test mode). */
+async function pixels(page, x, y, w, h) {
+  return page.evaluate(
+    ([x, y, w, h]) => {
+      const src = document.getElementById("view");
+      const c = document.createElement("canvas");
+      c.width = src.width;
+      c.height = src.height;
+      const ctx = c.getContext("2d");
+      ctx.drawImage(src, 0, 0);
+      const sx = src.width / src.clientWidth;
+      return Array.from(ctx.getImageData(Math.round(x * sx), Math.round(y * sx), Math.round(w * sx), Math.round(h * sx)).data);
+    },
+    [x, y, w, h],
+  );
+}
+
+function meanAbsDiff(a, b) {
+  let s = 0;
+  for (let i = 0; i < a.length; i++) if (i % 4 !== 3) s += Math.abs(a[i] - b[i]);
+  return s / ((a.length * 3) / 4);
+}
+
+function spread(p) {
+  let lo = 255;
+  let hi = 0;
+  for (let i = 0; i < p.length; i += 4) {
+    const l = (p[i] + p[i + 1] + p[i + 2]) / 3;
+    lo = Math.min(lo, l);
+    hi = Math.max(hi, l);
+  }
+  return hi - lo;
+}
+
+const FAST = "?test=1&quality=fast";
+
+test("WebGL2 is there and the page draws a pot of water", async () => {
+  const page = await open(FAST);
+  assert.equal(await page.evaluate(() => !!document.createElement("canvas").getContext("webgl2")), true);
+  assert.equal(await page.evaluate(() => document.body.dataset.state), "running");
+  await page.evaluate(() => { window.boil.step(90); window.boil.render(); });
+  const all = await pixels(page, 0, 0, VIEWPORT.width, VIEWPORT.height);
+  assert.ok(spread(all) > 60, "the canvas is not blank");
+  await page.screenshot({ path: join(shots, "draws.png") });
+  await page.close();
+});
+
+test("bubbles appear on the floor, detach and rise", async () => {
+  const page = await open(FAST);
+  const a = await page.evaluate(() => { window.boil.step(60); return window.boil.bubbles(); });
+  assert.ok(a.count > 0, `bubbles after 1 s: ${JSON.stringify(a)}`);
+  const b = await page.evaluate(() => { window.boil.step(120); return window.boil.bubbles(); });
+  assert.ok(b.free > 0, `free bubbles after 3 s: ${JSON.stringify(b)}`);
+  assert.ok(b.meanFreeY > 0.002 && b.maxY > b.meanFreeY, `free bubbles are above the floor: ${JSON.stringify(b)}`);
+  await page.evaluate(() => window.boil.render());
+  await page.screenshot({ path: join(shots, "bubbles.png") });
+  await page.close();
+});
+
+test("the water moves where the water is, and nothing else does", async () => {
+  const page = await open(FAST);
+  await page.evaluate(() => { window.boil.step(240); window.boil.render(); });
+  const c = await page.evaluate(() => window.boil.container());
+  const [cx, cy] = await page.evaluate(([w, h, l]) => window.boil.project(w / 2, h, l / 2), [c.width, c.water_depth, c.length]);
+  const water0 = await pixels(page, cx - 40, cy - 25, 80, 50);
+  const corner0 = await pixels(page, 0, 0, 60, 60);
+  await page.screenshot({ path: join(shots, "water-a.png") });
+  await page.evaluate(() => { window.boil.step(20); window.boil.render(); });
+  const water1 = await pixels(page, cx - 40, cy - 25, 80, 50);
+  const corner1 = await pixels(page, 0, 0, 60, 60);
+  await page.screenshot({ path: join(shots, "water-b.png") });
+  assert.ok(meanAbsDiff(water0, water1) > 0.5, `water region changed (mean |Δ| ${meanAbsDiff(water0, water1).toFixed(2)})`);
+  assert.equal(meanAbsDiff(corner0, corner1), 0, "the background did not change");
+  await page.close();
+});
+
+test("with the heat at zero no new bubbles are generated", async () => {
+  const page = await open(FAST);
+  const r = await page.evaluate(() => {
+    window.boil.step(120);
+    window.boil.setHeat(0);
+    window.boil.step(600);
+    const g0 = window.boil.stats().generated;
+    window.boil.step(180);
+    return [g0, window.boil.stats().generated];
+  });
+  assert.ok(r[0] > 0, "it was boiling before");
+  assert.equal(r[1], r[0], `no generation after the floor cooled: ${r}`);
+  await page.close();
+});
+
+test("a click on the water drops a pebble that launches a wave", async () => {
+  const page = await open(`?test=1&quality=fast&toml=${encodeURIComponent("[[heat_sources]]\nshape = \"disk\"\ncenter = [0.12, 0.12]\nradius = 0.05\npower = 0.0\n")}`);
+  const c = await page.evaluate(() => window.boil.container());
+  const before = await page.evaluate(() => window.boil.stats());
+  assert.equal(before.waves, 0);
+  const [x, y] = await page.evaluate(([w, h, l]) => window.boil.project(w * 0.4, h, l * 0.5), [c.width, c.water_depth, c.length]);
+  await page.mouse.click(x, y);
+  const after = await page.evaluate(() => window.boil.stats());
+  assert.equal(after.launched, before.launched + 1, "one wave launched");
+  assert.equal(after.waves, 1);
+  await page.evaluate(() => { window.boil.step(12); window.boil.render(); });
+  await page.screenshot({ path: join(shots, "pebble.png") });
+  await page.close();
+});
+
+test("a bad scene or URL parameter shows its error instead of a blank page", async () => {
+  const cases = [
+    [`?toml=${encodeURIComponent("[floor]\na = 99\n")}`, /floor\.a must be an integer in \[0, 64\]/],
+    ["?scene=nope", /scene="nope".*allowed: default/],
+    ["?quality=ultra", /quality="ultra".*full, fast/],
+  ];
+  for (const [q, re] of cases) {
+    const page = await open(q);
+    assert.equal(await page.evaluate(() => document.body.dataset.state), "error", q);
+    const text = await page.locator("#error").innerText();
+    assert.match(text.replace(/\s+/g, " "), re);
+    await page.screenshot({ path: join(shots, `error-${q.slice(1, 12).replace(/[^a-z]/g, "_")}.png`) });
+    await page.close();
+  }
+});
+
+test("full quality renders too", async () => {
+  const page = await open("?test=1&quality=full");
+  await page.evaluate(() => { window.boil.step(150); window.boil.render(); });
+  assert.ok(spread(await pixels(page, 0, 0, VIEWPORT.width, VIEWPORT.height)) > 60);
+  await page.screenshot({ path: join(shots, "full-quality.png") });
+  await page.close();
+});
+
+test("no console errors on any page", () => {
+  assert.deepEqual(consoleErrors, []);
+});
