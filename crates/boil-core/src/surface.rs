@@ -87,15 +87,42 @@ pub(crate) fn band_rows(rows: usize) -> usize {
 }
 
 /// The nodes `[lo, hi)` of an axis of `n` nodes at spacing `1 / inv_sp`
-/// whose coordinate may lie in the open interval `(c − half, c + half)`.
-/// `half` must already carry its padding (see [`RANGE_PAD`]).
+/// whose coordinate may lie in the open interval `(c − half, c + half)`,
+/// possibly with one more node at each end. `half` must already carry its
+/// padding (see [`RANGE_PAD`]).
 #[inline]
 pub(crate) fn node_range(c: f32, half: f32, inv_sp: f32, n: usize) -> (usize, usize) {
-    let lo = ((c - half) * inv_sp - 0.5).ceil();
-    let hi = ((c + half) * inv_sp - 0.5).floor() + 1.0;
-    let clamp = |v: f32| (v.max(0.0) as usize).min(n);
-    let (lo, hi) = (clamp(lo), clamp(hi));
+    let lo = at_most_ceil((c - half) * inv_sp - 0.5).min(n);
+    let hi = at_least_floor_plus_one((c + half) * inv_sp - 0.5).min(n);
     (lo, hi.max(lo))
+}
+
+/// A node index `≤ max(⌈v⌉, 0)`, without `ceilf` (a libm call on baseline
+/// x86-64 that spills every vector register): truncation of `max(v, 0)`.
+/// NaN gives 0.
+#[inline(always)]
+pub(crate) fn at_most_ceil(v: f32) -> usize {
+    v.max(0.0) as usize
+}
+
+/// A node index `≥ max(⌊v⌋ + 1, 0)`, without `floorf`.
+#[inline(always)]
+pub(crate) fn at_least_floor_plus_one(v: f32) -> usize {
+    (v.max(0.0) as usize).saturating_add(1)
+}
+
+/// A node index `≥ max(⌈v⌉, 0)` (for the first node of a hole, which must
+/// not start early), without `ceilf`.
+#[inline(always)]
+pub(crate) fn at_least_ceil(v: f32) -> usize {
+    (v.max(0.0) as usize).saturating_add((v > 0.0) as usize)
+}
+
+/// A node index `≤ max(⌊v⌋ + 1, 0)` (one past the last node of a hole,
+/// which must not end late), without `floorf`.
+#[inline(always)]
+pub(crate) fn at_most_floor_plus_one(v: f32) -> usize {
+    v.max(0.0) as usize
 }
 
 /// One bubble's bump, ready to evaluate: amplitude A [m] at the centre,

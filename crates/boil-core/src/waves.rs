@@ -11,11 +11,13 @@
 //! Storage is struct-of-arrays ([`Waves`]); retirement compacts in place,
 //! keeping the survivors' order, without allocating.
 
-use crate::maths::{cbrt, sin_pi};
+use crate::maths::{cbrt, sin_pi, sin_pi_x4};
 use crate::par;
 use crate::reflect::{image_coord, max_image_distance};
 use crate::scene::{Container, Waves as WaveParams};
-use crate::surface::{band_rows, node_coord, node_range, Grid, RANGE_PAD};
+use crate::surface::{
+    at_least_ceil, at_most_floor_plus_one, band_rows, node_coord, node_range, Grid, RANGE_PAD,
+};
 
 /// How ring waves are summed onto the surface grid.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -223,8 +225,10 @@ fn ring_of(w: &Waves, k: usize) -> Ring {
 }
 
 /// The fast path: rows `iz0..` of `band`; per wave and image only the rows
-/// that cross the annulus `[R − w, R + w]` (padded by [`RANGE_PAD`]), and
-/// in each row only the outer chord minus the inner chord.
+/// where the annulus `[R − w, R + w]` (padded by [`RANGE_PAD`]) meets the
+/// grid's strip `0 ≤ x ≤ nx dx`, and in each row only the outer chord minus
+/// the inner chord. Every node that the per-node test can accept is
+/// visited exactly once; the others visited are left unchanged by it.
 fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
     let n = order as i32;
     let nx = grid.nx;
@@ -232,7 +236,7 @@ fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, b
     let (inv_dx, inv_dz) = (1.0 / grid.dx, 1.0 / grid.dz);
     // The band's extent [m]: no node of it lies outside.
     let (x_max, z_lo, z_hi) = (nx as f32 * grid.dx, iz0 as f32 * grid.dz, iz1 as f32 * grid.dz);
-    // Bounds |cx| + |cz| of every image centre, for the padding.
+    // Bound on |cx| + |cz| of every image centre, for the padding.
     let span = (n + 1) as f32 * (c.width.abs() + c.length.abs());
     for k in 0..w.len() {
         let ring = ring_of(w, k);
@@ -242,49 +246,24 @@ fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, b
         let (ro2, ri2) = (ro * ro, ri * ri);
         for j in -n..=n {
             let cz = image_coord(w.z[k], c.length, j);
-            let (r_lo, r_hi) = node_range(cz, ro, inv_dz, grid.nz);
-            let (r_lo, r_hi) = (r_lo.max(iz0), r_hi.min(iz1));
-            if r_lo >= r_hi {
+            if cz + ro < z_lo || cz - ro > z_hi {
                 continue;
             }
-            let fz = (cz - z_lo).abs().max((cz - z_hi).abs());
             for i in -n..=n {
                 let cx = image_coord(w.x[k], c.width, i);
-                if cx + ro < 0.0 || cx - ro > x_max {
-                    continue;
-                }
-                // The band lies wholly inside the ring's hole.
-                let fx = cx.abs().max((cx - x_max).abs());
-                if ri > 0.0 && fx * fx + fz * fz < ri2 {
-                    continue;
-                }
-                for iz in r_lo..r_hi {
-                    let ddz = node_coord(iz, grid.dz) - cz;
-                    let ddz2 = ddz * ddz;
-                    let so = ro2 - ddz2;
-                    if so <= 0.0 {
-                        continue;
-                    }
-                    let (a, b) = node_range(cx, so.sqrt(), inv_dx, nx);
-                    if a >= b {
-                        continue;
-                    }
-                    let row = &mut band[(iz - iz0) * nx..][..nx];
-                    // Nodes strictly inside the inner chord cannot pass.
-                    let si = ri2 - ddz2;
-                    let (e0, e1) = if ri > 0.0 && si > 0.0 {
-                        let xi = si.sqrt();
-                        let e0 = ((cx - xi) * inv_dx - 0.5).ceil().max(0.0) as usize;
-                        let e1 = (((cx + xi) * inv_dx - 0.5).floor() + 1.0).max(0.0) as usize;
-                        (e0.clamp(a, b), e1.clamp(a, b))
-                    } else {
-                        (b, b)
-                    };
-                    if e0 < e1 {
-                        ring_span(row, a, e0, grid.dx, cx, ddz2, &ring);
-                        ring_span(row, e1, b, grid.dx, cx, ddz2, &ring);
-                    } else {
-                        ring_span(row, a, b, grid.dx, cx, ddz2, &ring);
+                // Nearest and farthest x of the strip from the centre.
+                let near = (-cx).max(cx - x_max).max(0.0);
+                let far = cx.abs().max((cx - x_max).abs());
+                let hole = if ri > 0.0 { ri2 - far * far } else { -1.0 };
+                for (r_lo, r_hi) in spans(cz, ro2 - near * near, hole, inv_dz, grid.nz) {
+                    for iz in r_lo.max(iz0)..r_hi.min(iz1) {
+                        let ddz = node_coord(iz, grid.dz) - cz;
+                        let ddz2 = ddz * ddz;
+                        let hole = if ri > 0.0 { ri2 - ddz2 } else { -1.0 };
+                        let row = &mut band[(iz - iz0) * nx..][..nx];
+                        for (a, b) in spans(cx, ro2 - ddz2, hole, inv_dx, nx) {
+                            ring_span(row, a, b, grid.dx, cx, ddz2, &ring);
+                        }
                     }
                 }
             }
@@ -292,12 +271,101 @@ fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, b
     }
 }
 
-/// Adds the ring to nodes `a..b` of one row (a straight loop the compiler
-/// vectorises).
+/// Nodes of an axis of `n` nodes (spacing `1 / inv_sp`) that may lie within
+/// `√out2` of `c` (padded), less those surely within `√in2` of it (no hole
+/// when `in2 ≤ 0`): up to two ranges `[a, b)`, in increasing order, either
+/// possibly empty. A hole narrower than [`MIN_HOLE`] nodes is not cut out.
+#[inline]
+fn spans(c: f32, out2: f32, in2: f32, inv_sp: f32, n: usize) -> [(usize, usize); 2] {
+    const NONE: (usize, usize) = (0, 0);
+    if out2 <= 0.0 {
+        return [NONE, NONE];
+    }
+    let (a, b) = node_range(c, out2.sqrt(), inv_sp, n);
+    if in2 > 0.0 && a < b {
+        let half = in2.sqrt();
+        // First and one-past-last node with |q − c| ≤ half.
+        let e0 = at_least_ceil((c - half) * inv_sp - 0.5);
+        let e1 = at_most_floor_plus_one((c + half) * inv_sp - 0.5);
+        let (e0, e1) = (e0.clamp(a, b), e1.clamp(a, b));
+        if e1 >= e0 + MIN_HOLE {
+            return [(a, e0), (e1, b)];
+        }
+    }
+    [(a, b), NONE]
+}
+
+/// Narrowest hole [nodes] worth splitting a row or column range for: below
+/// it, looping over the hole's nodes (which the test leaves unchanged) is
+/// cheaper than a second loop.
+const MIN_HOLE: usize = LANES;
+
+/// Lanes of the span kernel: one SSE / wasm SIMD128 vector of f32.
+const LANES: usize = 4;
+
+/// The bits of −0.0, the exact additive identity.
+const NEG_ZERO: u32 = 0x8000_0000;
+
+/// Adds the ring to nodes `a..b` of one row, in blocks of [`LANES`]
+/// consecutive nodes (spans are short, a few nodes, so a plain loop would
+/// run mostly in its scalar tail). A block that would pass the row's end is
+/// shifted back; its lanes outside `a..b` are left unchanged.
 #[inline(always)]
 fn ring_span(row: &mut [f32], a: usize, b: usize, dx: f32, cx: f32, ddz2: f32, ring: &Ring) {
-    for (ix, o) in (a..b).zip(row[a..b].iter_mut()) {
-        *o = ring_add(*o, node_coord(ix, dx) - cx, ddz2, ring);
+    if row.len() < LANES {
+        for (ix, o) in row.iter_mut().enumerate().take(b).skip(a) {
+            *o = ring_add(*o, node_coord(ix, dx) - cx, ddz2, ring);
+        }
+        return;
+    }
+    let last = row.len() - LANES;
+    let mut s = a;
+    while s < b {
+        let start = s.min(last);
+        let block: &mut [f32; LANES] = (&mut row[start..start + LANES]).try_into().expect("LANES nodes");
+        let active = ((s - start) as i32, (b - start).min(LANES) as i32);
+        ring_block(block, start as i32, active, dx, cx, ddz2, ring);
+        s = start + LANES;
+    }
+}
+
+/// [`ring_add`] on the [`LANES`] nodes `first..first + LANES` of a row
+/// whose lanes `l` in `active.0 <= l < active.1` are active; the others
+/// are left unchanged.
+///
+/// Per lane this is [`ring_add`] exactly: the same operations, with
+/// [`sin_pi_x4`] for `sin_pi`, and "unchanged" written as `o + (−0.0)`,
+/// which is `o` bit for bit for every `o` (±0 included), so the block needs
+/// no branch and vectorises. Kept out of line so that its vectorisation
+/// does not depend on what it is inlined into.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn ring_block(
+    block: &mut [f32; LANES],
+    first: i32,
+    active: (i32, i32),
+    dx: f32,
+    cx: f32,
+    ddz2: f32,
+    ring: &Ring,
+) {
+    let mut t = [0.0f32; LANES];
+    let mut u = [0.0f32; LANES];
+    for l in 0..LANES {
+        // node_coord(first + l, dx), in i32 lanes.
+        let ddx = ((first + l as i32) as f32 + 0.5) * dx - cx;
+        t[l] = (ddx * ddx + ddz2).sqrt() - ring.r;
+        u[l] = t[l] * ring.inv_w;
+    }
+    let sin = sin_pi_x4(u);
+    for l in 0..LANES {
+        let lane = l as i32;
+        let on = (t[l].abs() < ring.w) & (lane >= active.0) & (lane < active.1);
+        // (ring.h sin) where on, −0.0 elsewhere, as a bit mask: a select
+        // here would be turned into a branch around the whole lane.
+        let mask = 0u32.wrapping_sub(on as u32);
+        let v = (ring.h * sin[l]).to_bits() & mask | NEG_ZERO & !mask;
+        block[l] += f32::from_bits(v);
     }
 }
 
@@ -318,6 +386,17 @@ mod tests {
         let mut out = vec![0.0; grid.len()];
         accumulate(w, c, order, grid, method, &mut out);
         out
+    }
+
+    #[test]
+    fn the_four_lane_sine_is_sin_pi_bit_for_bit() {
+        for k in -2500..2500 {
+            let u = [k as f32 * 4e-4, k as f32 * 4e-4 + 1e-4, -0.0, 0.5 + k as f32 * 1e-7];
+            let x4 = crate::maths::sin_pi_x4(u);
+            for l in 0..4 {
+                assert_eq!(x4[l].to_bits(), sin_pi(u[l]).to_bits(), "u = {}", u[l]);
+            }
+        }
     }
 
     #[test]
