@@ -12,8 +12,10 @@ use boil_core::{Simulation, StepStats};
 pub struct Interval {
     /// Steps taken since the previous frame.
     pub steps: u64,
-    /// Bubbles generated.
+    /// New bubbles generated.
     pub generated: usize,
+    /// Quanta generated under attached bubbles, which they fed.
+    pub fed: usize,
     /// Generations skipped at the cap.
     pub skipped: usize,
     /// Bubbles absorbed by merges.
@@ -30,6 +32,7 @@ impl Interval {
     fn add(&mut self, s: &StepStats) {
         self.steps += 1;
         self.generated += s.generated;
+        self.fed += s.fed;
         self.skipped += s.skipped;
         self.merges += s.merges;
         self.detached += s.detached;

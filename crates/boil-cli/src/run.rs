@@ -135,6 +135,7 @@ pub fn stats_record(k: usize, sim: &Simulation, iv: &Interval) -> serde_json::Va
         "detached": iv.detached,
         "popped": iv.popped,
         "generated": iv.generated,
+        "fed": iv.fed,
         "skipped_generations": iv.skipped,
         "floor_t_min": min(f.temperature),
         "floor_t_mean": mean(f.temperature),
