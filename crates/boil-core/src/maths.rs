@@ -31,7 +31,7 @@ pub fn sin_pi(u: f32) -> f32 {
     let v = if u.abs() > 0.5 { sign - u } else { u };
     let v2 = v * v;
     // Coefficients of sin(π v) = Σ (−1)^k π^(2k+1) v^(2k+1) / (2k+1)!.
-    const S1: f32 = 3.141_592_7;
+    const S1: f32 = core::f32::consts::PI;
     const S3: f32 = -5.167_712_8;
     const S5: f32 = 2.550_164;
     const S7: f32 = -0.599_264_5;
