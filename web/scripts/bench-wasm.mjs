@@ -11,6 +11,9 @@ import { fileURLToPath } from "node:url";
 const web = resolve(dirname(fileURLToPath(import.meta.url)), "..");
 const [scene = "default", warm = "300"] = process.argv.slice(2);
 
+// Rebuild the module first: a stale module against a fresh native build would time two different cores.
+const build = spawnSync("node", [join(web, "scripts", "build-wasm.mjs")], { stdio: ["ignore", "ignore", "inherit"] });
+if (build.status !== 0) throw new Error("build-wasm failed");
 const native = spawnSync(
   "cargo",
   ["run", "--quiet", "--release", "-p", "boil-wasm", "--example", "reference", "--", "--scene", scene, "--steps", warm, "--bench"],
