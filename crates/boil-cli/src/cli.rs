@@ -36,6 +36,9 @@ pub enum Command {
     /// Write caches for animation tools: OBJ/PLY surfaces, PLY bubble
     /// points, one USD layer.
     Export(crate::offline::args::ExportArgs),
+    /// Draw PNG charts of a run: bubbles and waves over time, vapour,
+    /// bubble sizes, floor temperature maps, rise speed by height.
+    Plot(crate::offline::args::PlotArgs),
     /// Serve the live web viewer on 127.0.0.1 and print its URL.
     View(crate::view::ViewArgs),
 }

@@ -34,6 +34,7 @@ fn main() {
         Command::Bench(args) => bench::bench(&args),
         Command::Render(args) => offline::render::render(&args),
         Command::Export(args) => offline::export::export(&args),
+        Command::Plot(args) => offline::plot::plot(&args),
         Command::View(args) => view::view(&args),
     };
     if let Err(e) = result {

@@ -35,7 +35,9 @@ pub struct RenderArgs {
     #[arg(long)]
     pub force: bool,
     /// Frames rendered at once (default: one per core, each povray on one
-    /// thread; see docs/benchmarks.md).
+    /// thread; see docs/benchmarks.md). Each povray gets `threads / jobs`
+    /// render threads, where `threads` is the global --threads (default:
+    /// every core).
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..=256))]
     pub jobs: Option<u16>,
 }
@@ -60,6 +62,24 @@ pub struct ExportArgs {
     #[arg(long, default_value = "out/export")]
     pub out: PathBuf,
     /// Replace a previous export in --out.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// `boil plot`
+#[derive(Debug, Args)]
+pub struct PlotArgs {
+    #[command(flatten)]
+    pub sim: SimArgs,
+    /// Times [s] of the floor temperature maps, comma-separated (default:
+    /// a quarter, half and the end of the run).
+    #[arg(long, value_delimiter = ',')]
+    pub floor_at: Vec<f64>,
+    /// Output folder for the PNG charts (created; must be new, empty, or a
+    /// previous plot with --force).
+    #[arg(long, default_value = "out/plots")]
+    pub out: PathBuf,
+    /// Replace previous plots in --out.
     #[arg(long)]
     pub force: bool,
 }

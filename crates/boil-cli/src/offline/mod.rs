@@ -13,6 +13,8 @@ pub mod export_usda;
 pub mod ffmpeg;
 pub mod heightfield;
 pub mod mesh;
+pub mod plot;
+pub mod plot_data;
 pub mod povray;
 pub mod povray_scene;
 pub mod quality;

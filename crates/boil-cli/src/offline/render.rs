@@ -71,7 +71,9 @@ pub fn render(args: &RenderArgs) -> Result<()> {
     if done > 0 {
         eprintln!("resuming: {done} of {} frames already rendered in {}", clock.frames, frames_dir.display());
     }
-    let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
+    // The global --threads (rayon's pool) caps the cores used, so that
+    // `--threads 1 --jobs 1` renders serially.
+    let cores = rayon::current_num_threads().max(1);
     let jobs = args.jobs.map(|j| j as usize).unwrap_or(cores).max(1);
     let job = PovrayJob {
         exe: &povray,

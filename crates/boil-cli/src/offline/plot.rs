@@ -1,0 +1,342 @@
+//! `boil plot`: PNG charts of a run, drawn with `plotters`.
+//!
+//! Files in the output folder: `counts.png` (bubbles attached and free,
+//! waves alive, over time), `vapour.png` (quanta generated and popped),
+//! `sizes.png` (bubble radius at departure and at the surface),
+//! `floor_<t>s.png` (floor temperature maps), `rise_speed.png` (mean rise
+//! speed of free bubbles against height) and `plots.json` (what was plotted).
+
+use super::args::PlotArgs;
+use super::plot_data::{self, FloorMap, RunData, HEIGHT_BINS};
+use crate::error::{Error, Result};
+use crate::output;
+use boil_core::Simulation;
+use plotters::prelude::*;
+use std::path::Path;
+
+/// The file that marks a folder as plots.
+pub const MANIFEST: &str = "plots.json";
+/// Chart size [px].
+const SIZE: (u32, u32) = (960, 600);
+/// Where a sans-serif font is looked for when `BOIL_FONT` is not set.
+const FONT_PATHS: &[&str] = &[
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/TTF/DejaVuSans.ttf",
+    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
+    "/Library/Fonts/Arial.ttf",
+    "/System/Library/Fonts/Supplemental/Arial.ttf",
+];
+
+/// Runs the command.
+pub fn plot(args: &PlotArgs) -> Result<()> {
+    load_font()?;
+    let scene = crate::scene_arg::load(args.sim.scene.as_deref(), args.sim.seed)?;
+    let dt = scene.time.dt as f64;
+    let steps = (args.sim.seconds / dt).round().max(1.0) as u64;
+    let sample_every = ((1.0 / args.sim.fps) / dt).round().max(1.0) as u64;
+    let times: Vec<f64> = if args.floor_at.is_empty() {
+        vec![0.25 * args.sim.seconds, 0.5 * args.sim.seconds, args.sim.seconds]
+    } else {
+        args.floor_at.clone()
+    };
+    for &t in &times {
+        if !(t.is_finite() && t >= 0.0 && t <= args.sim.seconds + 0.5 * dt) {
+            return Err(Error(format!(
+                "--floor-at {t}: times must be within the run, [0, {}] s",
+                args.sim.seconds
+            )));
+        }
+    }
+    let floor_steps: Vec<u64> = times.iter().map(|t| (t / dt).round() as u64).collect();
+    output::prepare_dir(&args.out, MANIFEST, args.force)?;
+    let mut sim = Simulation::new(scene)?;
+    let data = plot_data::collect(&mut sim, steps, sample_every, &floor_steps);
+    let out = &args.out;
+    counts(&out.join("counts.png"), &data)?;
+    vapour(&out.join("vapour.png"), &data)?;
+    sizes(&out.join("sizes.png"), &data)?;
+    rise(&out.join("rise_speed.png"), &data)?;
+    let mut floor_files = Vec::new();
+    for f in &data.floors {
+        let name = format!("floor_{:.2}s.png", f.time);
+        floor(&out.join(&name), f)?;
+        floor_files.push(name);
+    }
+    let manifest = serde_json::json!({
+        "format": "boil-plots",
+        "version": 1,
+        "scene": sim.scene().name,
+        "seconds": args.sim.seconds,
+        "files": ["counts.png", "vapour.png", "sizes.png", "rise_speed.png"],
+        "floor_maps": floor_files,
+        "departures": data.departure_radii.len(),
+        "pops": data.surface_radii.len(),
+    });
+    let text = serde_json::to_string_pretty(&manifest).map_err(|e| Error(e.to_string()))?;
+    output::write_atomic(&out.join(MANIFEST), text.as_bytes())?;
+    eprintln!("{} charts written to {}", 4 + floor_files.len(), out.display());
+    Ok(())
+}
+
+/// Registers a sans-serif TrueType font with plotters: `BOIL_FONT`, else
+/// the first of [`FONT_PATHS`] that exists.
+fn load_font() -> Result<()> {
+    let path = std::env::var_os("BOIL_FONT")
+        .map(std::path::PathBuf::from)
+        .or_else(|| FONT_PATHS.iter().map(std::path::PathBuf::from).find(|p| p.is_file()))
+        .ok_or_else(|| {
+            Error(format!(
+                "no font for the chart labels: install DejaVu (`sudo apt-get install fonts-dejavu-core`) or set BOIL_FONT to a .ttf file (looked in {})",
+                FONT_PATHS.join(", ")
+            ))
+        })?;
+    let bytes = std::fs::read(&path).map_err(|e| crate::error::io("cannot read font", &path, e))?;
+    // plotters keeps registered fonts for the life of the program.
+    let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+    plotters::style::register_font("sans-serif", FontStyle::Normal, bytes)
+        .map_err(|_| Error(format!("{} is not a usable TrueType font", path.display())))
+}
+
+fn draw_err<E: std::fmt::Debug>(path: &Path) -> impl Fn(E) -> Error + '_ {
+    move |e| Error(format!("cannot draw {}: {e:?}", path.display()))
+}
+
+/// Renders into memory and writes the PNG atomically.
+fn save(
+    path: &Path,
+    draw: impl FnOnce(&DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>) -> Result<()>,
+) -> Result<()> {
+    let mut buf = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_err(path))?;
+        draw(&root)?;
+        root.present().map_err(draw_err(path))?;
+    }
+    let mut png_bytes = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut png_bytes, SIZE.0, SIZE.1);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut w = enc.write_header().map_err(|e| Error(format!("{}: {e}", path.display())))?;
+        w.write_image_data(&buf).map_err(|e| Error(format!("{}: {e}", path.display())))?;
+    }
+    output::write_atomic(path, &png_bytes)
+}
+
+/// One line of a time-series chart: its legend, colour and value.
+type Line<T> = (&'static str, RGBColor, fn(&plot_data::Sample) -> T);
+
+fn t_end(d: &RunData) -> f64 {
+    d.samples.last().map(|s| s.time).unwrap_or(1.0).max(1e-3)
+}
+
+fn counts(path: &Path, d: &RunData) -> Result<()> {
+    save(path, |root| {
+        let e = draw_err(path);
+        let top =
+            d.samples.iter().map(|s| s.attached.max(s.free).max(s.waves)).max().unwrap_or(1).max(1) as f64;
+        let mut c = ChartBuilder::on(root)
+            .caption("Bubbles and waves alive", ("sans-serif", 28))
+            .margin(16)
+            .x_label_area_size(44)
+            .y_label_area_size(64)
+            .build_cartesian_2d(0.0..t_end(d), 0.0..top * 1.08)
+            .map_err(&e)?;
+        c.configure_mesh().x_desc("time [s]").y_desc("count").draw().map_err(&e)?;
+        let series: [Line<usize>; 3] = [
+            ("attached bubbles", RGBColor(200, 80, 30), |s| s.attached),
+            ("free bubbles", RGBColor(30, 110, 200), |s| s.free),
+            ("waves", RGBColor(40, 160, 90), |s| s.waves),
+        ];
+        for (name, color, f) in series {
+            c.draw_series(LineSeries::new(
+                d.samples.iter().map(|s| (s.time, f(s) as f64)),
+                color.stroke_width(2),
+            ))
+            .map_err(&e)?
+            .label(name)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        }
+        c.configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(&e)?;
+        Ok(())
+    })
+}
+
+fn vapour(path: &Path, d: &RunData) -> Result<()> {
+    save(path, |root| {
+        let e = draw_err(path);
+        let top = d.samples.iter().map(|s| s.generated).max().unwrap_or(1).max(1) as f64;
+        let mut c = ChartBuilder::on(root)
+            .caption("Vapour generated and popped", ("sans-serif", 28))
+            .margin(16)
+            .x_label_area_size(44)
+            .y_label_area_size(80)
+            .build_cartesian_2d(0.0..t_end(d), 0.0..top * 1.08)
+            .map_err(&e)?;
+        c.configure_mesh().x_desc("time [s]").y_desc("vapour [quanta]").draw().map_err(&e)?;
+        let series: [Line<u64>; 3] = [
+            ("generated", RGBColor(200, 80, 30), |s| s.generated),
+            ("popped", RGBColor(30, 110, 200), |s| s.popped),
+            ("in bubbles", RGBColor(120, 120, 120), |s| s.generated - s.popped),
+        ];
+        for (name, color, f) in series {
+            c.draw_series(LineSeries::new(
+                d.samples.iter().map(|s| (s.time, f(s) as f64)),
+                color.stroke_width(2),
+            ))
+            .map_err(&e)?
+            .label(name)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        }
+        c.configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(&e)?;
+        Ok(())
+    })
+}
+
+/// Number of radius bins of the size histogram.
+const SIZE_BINS: usize = 30;
+
+fn sizes(path: &Path, d: &RunData) -> Result<()> {
+    let all = d.departure_radii.iter().chain(&d.surface_radii);
+    let r_max = all.copied().fold(0.0f32, f32::max).max(1e-4) as f64 * 1e3 * 1.02;
+    let bin = r_max / SIZE_BINS as f64;
+    let hist = |v: &[f32]| {
+        let mut h = vec![0u32; SIZE_BINS];
+        for &r in v {
+            h[((r as f64 * 1e3 / bin) as usize).min(SIZE_BINS - 1)] += 1;
+        }
+        h
+    };
+    let (dep, surf) = (hist(&d.departure_radii), hist(&d.surface_radii));
+    let top = dep.iter().chain(&surf).copied().max().unwrap_or(1).max(1) as f64;
+    save(path, |root| {
+        let e = draw_err(path);
+        let mut c = ChartBuilder::on(root)
+            .caption("Bubble radius at departure and at the surface", ("sans-serif", 28))
+            .margin(16)
+            .x_label_area_size(44)
+            .y_label_area_size(64)
+            .build_cartesian_2d(0.0..r_max, 0.0..top * 1.08)
+            .map_err(&e)?;
+        c.configure_mesh().x_desc("radius [mm]").y_desc("bubbles").draw().map_err(&e)?;
+        let groups = [
+            (format!("leaving the floor ({})", d.departure_radii.len()), RGBColor(200, 80, 30), &dep, 0.0),
+            (format!("reaching the surface ({})", d.surface_radii.len()), RGBColor(30, 110, 200), &surf, 0.5),
+        ];
+        for (name, color, h, offset) in groups {
+            let bars = h.iter().enumerate().map(move |(i, &n)| {
+                let x0 = (i as f64 + offset) * bin;
+                Rectangle::new([(x0, 0.0), (x0 + 0.5 * bin, n as f64)], color.mix(0.8).filled())
+            });
+            c.draw_series(bars)
+                .map_err(&e)?
+                .label(name)
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 16, y + 5)], color.filled()));
+        }
+        c.configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(&e)?;
+        Ok(())
+    })
+}
+
+fn rise(path: &Path, d: &RunData) -> Result<()> {
+    let depth_cm = d.depth as f64 * 100.0;
+    let points: Vec<(f64, f64)> = d
+        .rise
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| r.1 > 0)
+        .map(|(i, r)| ((r.0 / r.1 as f64) * 100.0, (i as f64 + 0.5) / HEIGHT_BINS as f64 * depth_cm))
+        .collect();
+    let v_max = points.iter().map(|p| p.0).fold(1e-3, f64::max) * 1.1;
+    let v_min = points.iter().map(|p| p.0).fold(0.0, f64::min);
+    save(path, |root| {
+        let e = draw_err(path);
+        let mut c = ChartBuilder::on(root)
+            .caption("Mean rise speed of free bubbles by height", ("sans-serif", 28))
+            .margin(16)
+            .x_label_area_size(44)
+            .y_label_area_size(64)
+            .build_cartesian_2d(v_min..v_max, 0.0..depth_cm)
+            .map_err(&e)?;
+        c.configure_mesh()
+            .x_desc("mean vertical speed [cm/s]")
+            .y_desc("height above the floor [cm]")
+            .draw()
+            .map_err(&e)?;
+        let color = RGBColor(30, 110, 200);
+        c.draw_series(LineSeries::new(points.iter().copied(), color.stroke_width(2))).map_err(&e)?;
+        c.draw_series(points.iter().map(|&p| Circle::new(p, 4, color.filled()))).map_err(&e)?;
+        Ok(())
+    })
+}
+
+/// Colour of temperature `t` on a dark-blue → red → yellow ramp over
+/// `[lo, hi]`.
+fn heat_color(t: f32, lo: f32, hi: f32) -> RGBColor {
+    let u = ((t - lo) / (hi - lo).max(1e-6)).clamp(0.0, 1.0) as f64;
+    let stops = [(0.0, (20.0, 30.0, 90.0)), (0.5, (200.0, 40.0, 40.0)), (1.0, (255.0, 230.0, 80.0))];
+    let (a, b) = if u < 0.5 { (stops[0], stops[1]) } else { (stops[1], stops[2]) };
+    let f = (u - a.0) / (b.0 - a.0);
+    let mix = |x: f64, y: f64| (x + (y - x) * f) as u8;
+    RGBColor(mix(a.1 .0, b.1 .0), mix(a.1 .1, b.1 .1), mix(a.1 .2, b.1 .2))
+}
+
+fn floor(path: &Path, f: &FloorMap) -> Result<()> {
+    let lo = f.t.iter().copied().fold(f32::INFINITY, f32::min);
+    let hi = f.t.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    save(path, |root| {
+        let e = draw_err(path);
+        let (map, bar) = root.split_horizontally(SIZE.0 - 140);
+        let mut c = ChartBuilder::on(&map)
+            .caption(format!("Floor temperature at t = {:.2} s", f.time), ("sans-serif", 28))
+            .margin(16)
+            .x_label_area_size(44)
+            .y_label_area_size(56)
+            .build_cartesian_2d(0..f.nx, 0..f.nz)
+            .map_err(&e)?;
+        c.configure_mesh().x_desc("cell ix (x)").y_desc("cell iz (z)").disable_mesh().draw().map_err(&e)?;
+        c.draw_series((0..f.nz).flat_map(|iz| {
+            (0..f.nx).map(move |ix| {
+                Rectangle::new([(ix, iz), (ix + 1, iz + 1)], heat_color(f.t[iz * f.nx + ix], lo, hi).filled())
+            })
+        }))
+        .map_err(&e)?;
+        let mut k = ChartBuilder::on(&bar)
+            .margin_top(60)
+            .margin_bottom(60)
+            .margin_right(16)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.0..1.0, lo as f64..(hi.max(lo + 1e-3)) as f64)
+            .map_err(&e)?;
+        k.configure_mesh()
+            .disable_x_axis()
+            .disable_mesh()
+            .y_desc("°C")
+            .y_label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 16))
+            .draw()
+            .map_err(&e)?;
+        let steps = 100;
+        let dv = (hi - lo) as f64 / steps as f64;
+        k.draw_series((0..steps).map(|i| {
+            let v = lo as f64 + i as f64 * dv;
+            Rectangle::new([(0.0, v), (1.0, v + dv)], heat_color(v as f32, lo, hi).filled())
+        }))
+        .map_err(&e)?;
+        Ok(())
+    })
+}
