@@ -1,8 +1,9 @@
 //! Uniform-grid spatial hash rebuilt every step by counting sort (after
 //! M. Müller's "ten minute physics" dense hashing).
 //!
-//! Space is cut into cubes of side `cell` ≥ 2 r_max, so two touching
-//! bubbles (|p₁ − p₂| ≤ r₁ + r₂ ≤ 2 r_max) lie in the same or adjacent cubes.
+//! Space is cut into cubes of side `cell`; two points closer than
+//! `layers × cell` lie within `layers` cubes of each other along each axis
+//! (see [`crate::merge`] for how the cell is chosen from the radii).
 //! Cube (i, j, k) goes to bucket `hash(i, j, k) mod table_len`, with
 //! `table_len` = 2 × bubbles. Layout: the bubbles of bucket b are
 //! `entries[start[b]..start[b + 1]]` (`start` has one guard slot at the end).
@@ -90,11 +91,18 @@ impl SpatialHash {
     /// cube (including i itself), each exactly once. Stops early and returns
     /// true as soon as `f` returns true.
     #[inline]
-    pub fn any_near(&self, i: usize, mut f: impl FnMut(usize) -> bool) -> bool {
+    pub fn any_near(&self, i: usize, f: impl FnMut(usize) -> bool) -> bool {
+        self.any_within(i, 1, f)
+    }
+
+    /// As [`SpatialHash::any_near`], over the (2 layers + 1)³ cubes around
+    /// point `i`'s cube: every point closer to i than `layers` × cell.
+    #[inline]
+    pub fn any_within(&self, i: usize, layers: i32, mut f: impl FnMut(usize) -> bool) -> bool {
         let c = self.cube[i];
-        for dz in -1..=1 {
-            for dy in -1..=1 {
-                for dx in -1..=1 {
+        for dz in -layers..=layers {
+            for dy in -layers..=layers {
+                for dx in -layers..=layers {
                     let nc = [c[0] + dx, c[1] + dy, c[2] + dz];
                     let b = self.bucket_of(nc);
                     let (s, e) = (self.start[b] as usize, self.start[b + 1] as usize);

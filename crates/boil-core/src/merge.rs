@@ -30,6 +30,48 @@ pub enum MergeMethod {
     AllPairs,
 }
 
+/// Bubbles up to this multiple of the mean radius are "small" and set the
+/// hash's cube size; the few larger ones search more cubes instead.
+const SMALL_RADIUS_FACTOR: f32 = 2.0;
+
+/// The radius that separates small from large bubbles: the largest radius
+/// not above [`SMALL_RADIUS_FACTOR`] × the mean (0 when empty).
+fn cut_radius(b: &Bubbles) -> f32 {
+    if b.is_empty() {
+        return 0.0;
+    }
+    let mean = b.radius.iter().map(|&r| r as f64).sum::<f64>() / b.len() as f64;
+    let limit = SMALL_RADIUS_FACTOR * mean as f32;
+    b.radius.iter().copied().filter(|&r| r <= limit).fold(0.0, f32::max)
+}
+
+/// Calls `f(j)` for every touching pair that bubble i owns, until `f`
+/// returns true (then returns true). Each pair has exactly one owner:
+/// a small bubble (r ≤ r_cut) owns its pairs with later small bubbles, found
+/// in the 27 cubes around it (cube side 2 r_cut ≥ r_i + r_j); a large bubble
+/// owns its pairs with every small bubble and with later large ones, found
+/// in as many layers of cubes as its radius needs.
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn owned_pairs(
+    hash: &SpatialHash,
+    b: &Bubbles,
+    r_cut: f32,
+    r_max: f32,
+    i: usize,
+    mut f: impl FnMut(usize) -> bool,
+) -> bool {
+    let ri = b.radius[i];
+    if ri <= r_cut {
+        hash.any_near(i, |j| j > i && b.radius[j] <= r_cut && touching(b, i, j) && f(j))
+    } else {
+        // A large bubble's partners lie within r_i + r_max of it.
+        let reach = ri + r_max;
+        let layers = (reach / hash.cell()) as i32 + 1;
+        hash.any_within(i, layers, |j| (b.radius[j] <= r_cut || j > i) && j != i && touching(b, i, j) && f(j))
+    }
+}
+
 /// Smallest hash cube [m], so that a scene of tiny bubbles cannot ask for
 /// billions of cubes per metre.
 const MIN_CELL: f32 = 1e-5;
@@ -74,34 +116,32 @@ impl Merger {
                 }
             }
             MergeMethod::Hash => {
-                let cell = (2.0 * b.max_radius()).max(MIN_CELL);
+                let r_cut = cut_radius(b);
+                let r_max = b.max_radius();
+                let cell = (2.0 * r_cut).max(MIN_CELL);
                 self.hash.build(&b.x, &b.y, &b.z, cell);
                 self.flags.clear();
                 self.flags.resize(n, 0);
                 let hash = &self.hash;
-                // Pass 1 (parallel): which bubbles touch a later one.
+                // Pass 1 (parallel): which bubbles own a touching pair.
                 crate::par::for_chunks_mut(&mut self.flags, BUBBLES_PER_TASK, |c, flags| {
                     let base = c * BUBBLES_PER_TASK;
                     for (k, f) in flags.iter_mut().enumerate() {
                         let i = base + k;
-                        *f = hash.any_near(i, |j| j > i && touching(b, i, j)) as u8;
+                        *f = owned_pairs(hash, b, r_cut, r_max, i, |_| true) as u8;
                     }
                 });
                 // Pass 2 (serial, few bubbles): list their pairs.
                 for i in 0..n {
-                    if self.flags[i] == 0 {
-                        continue;
+                    if self.flags[i] != 0 {
+                        let pairs = &mut self.pairs;
+                        owned_pairs(hash, b, r_cut, r_max, i, |j| {
+                            pairs.push((i.min(j) as u32, i.max(j) as u32));
+                            false
+                        });
                     }
-                    let start = self.pairs.len();
-                    let pairs = &mut self.pairs;
-                    hash.any_near(i, |j| {
-                        if j > i && touching(b, i, j) {
-                            pairs.push((i as u32, j as u32));
-                        }
-                        false
-                    });
-                    self.pairs[start..].sort_unstable();
                 }
+                self.pairs.sort_unstable();
             }
         }
         &self.pairs

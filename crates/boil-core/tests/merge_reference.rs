@@ -16,7 +16,9 @@ fn cloud(seed: u64, n: usize, spread: f32) -> (Bubbles, Motion) {
         let free = rng.next_f32() < 0.5;
         let y = if free { rng.range_f32(0.0, spread) } else { 0.0 };
         let p = [rng.range_f32(0.0, spread), y, rng.range_f32(0.0, spread)];
-        let size = 1 + (rng.next_u32() % 40);
+        // Mostly small bubbles and a few large ones, so that both search
+        // paths of the hash (27 cubes, and more layers for large bubbles) run.
+        let size = if rng.next_f32() < 0.05 { 200 + rng.next_u32() % 5000 } else { 1 + rng.next_u32() % 40 };
         b.push(&m, p, size, 100.0, if free { FREE } else { ATTACHED }, id * 7 + 3);
         let i = b.len() - 1;
         b.vx[i] = rng.range_f32(-0.1, 0.1);
