@@ -19,7 +19,7 @@ pub struct RenderArgs {
     #[arg(long, default_value = "640x480")]
     pub size: FrameSize,
     /// draft (no anti-aliasing), final (anti-aliased) or radiosity (final
-    /// plus radiosity, about 5× slower).
+    /// plus radiosity, about 2.5× the time of final).
     #[arg(long, default_value = "final")]
     pub quality: Quality,
     /// The MP4 file to write.

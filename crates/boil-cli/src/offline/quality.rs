@@ -11,7 +11,7 @@ pub enum Quality {
     Draft,
     /// Adaptive anti-aliasing (threshold 0.3), trace depth 8: the shot.
     Final,
-    /// `final` plus radiosity (about 5× the time for a subtle gain in this
+    /// `final` plus radiosity (about 2.5× the time for a subtle gain in this
     /// scene: light bounced off the pot's walls).
     Radiosity,
 }

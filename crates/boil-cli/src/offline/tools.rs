@@ -41,7 +41,8 @@ fn override_var(tool: &Tool) -> String {
 pub fn find(tool: &Tool) -> Result<PathBuf> {
     let var = override_var(tool);
     if let Some(p) = std::env::var_os(&var) {
-        let p = PathBuf::from(p);
+        // Absolute, because povray runs in the frames folder.
+        let p = PathBuf::from(&p).canonicalize().unwrap_or_else(|_| PathBuf::from(p));
         return if is_executable(&p) {
             Ok(p)
         } else {
