@@ -1,6 +1,6 @@
 # boil: the two commands a newcomer needs are `make demo` and `make test`.
 #   make demo   builds the simulation (native and WebAssembly) and the viewer,
-#               and serves the default scene live on http://127.0.0.1:8000
+#               and serves the default scene live on http://127.0.0.1:8420
 #   make test   the whole suite: format, lints, docs, Rust tests (core, CLI,
 #               POV-Ray and ffmpeg pipelines), the wasm build and the viewer's
 #               tests in headless Chromium

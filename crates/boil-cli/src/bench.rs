@@ -19,6 +19,8 @@ struct Spec {
     min_bubbles: usize,
     /// Waves alive that end the warm-up.
     min_waves: usize,
+    /// Fewest simulated seconds of warm-up.
+    min_warmup_s: f64,
     /// Most simulated seconds of warm-up.
     max_warmup_s: f64,
 }
@@ -29,13 +31,15 @@ const SPECS: &[Spec] = &[
         stresses: "the paper's set-up at a rolling boil: 2,000 bubbles, 500+ waves, 400x400 B-spline",
         min_bubbles: 1_900,
         min_waves: 500,
+        min_warmup_s: 3.0,
         max_warmup_s: 60.0,
     },
     Spec {
         name: "vat_1e3",
-        stresses: "1e3 live bubbles in a deep vat",
+        stresses: "1e3 live bubbles rising through a 1 m deep vat",
         min_bubbles: 950,
         min_waves: 0,
+        min_warmup_s: 4.0,
         max_warmup_s: 30.0,
     },
     Spec {
@@ -43,6 +47,7 @@ const SPECS: &[Spec] = &[
         stresses: "1e4 live bubbles",
         min_bubbles: 9_500,
         min_waves: 0,
+        min_warmup_s: 4.0,
         max_warmup_s: 30.0,
     },
     Spec {
@@ -50,6 +55,7 @@ const SPECS: &[Spec] = &[
         stresses: "1e5 live bubbles",
         min_bubbles: 95_000,
         min_waves: 0,
+        min_warmup_s: 4.0,
         max_warmup_s: 30.0,
     },
     Spec {
@@ -57,6 +63,7 @@ const SPECS: &[Spec] = &[
         stresses: "1e6 live bubbles",
         min_bubbles: 950_000,
         min_waves: 0,
+        min_warmup_s: 4.0,
         max_warmup_s: 30.0,
     },
 ];
@@ -172,7 +179,9 @@ fn pool(threads: usize) -> Result<rayon::ThreadPool> {
 fn warm_up(sim: &mut Simulation, spec: &Spec) -> f64 {
     let start = Instant::now();
     while sim.time() < spec.max_warmup_s
-        && (sim.bubbles().len() < spec.min_bubbles || sim.waves().len() < spec.min_waves)
+        && (sim.time() < spec.min_warmup_s
+            || sim.bubbles().len() < spec.min_bubbles
+            || sim.waves().len() < spec.min_waves)
     {
         sim.step();
     }
@@ -217,6 +226,15 @@ fn time(
     })
 }
 
+impl Row {
+    /// Cost of the bubble phases (merge and move) per bubble and step [ns]:
+    /// the figure that must stay flat as the bubble count grows.
+    fn ns_per_bubble_step(&self) -> f64 {
+        let bubble_ms = self.phase_ms[Phase::Merge as usize] + self.phase_ms[Phase::Move as usize];
+        1e6 * bubble_ms / self.bubbles.max(1.0)
+    }
+}
+
 fn print_row(r: &Row) {
     let phases: Vec<String> =
         Phase::ALL.iter().map(|&p| format!("{} {:.3}", p.name(), r.phase_ms[p as usize])).collect();
@@ -226,14 +244,14 @@ fn print_row(r: &Row) {
         r.ms_per_step,
         r.bubbles,
         r.waves,
-        1e6 * r.ms_per_step / r.bubbles.max(1.0),
+        r.ns_per_bubble_step(),
         phases.join(", ")
     );
 }
 
 fn markdown(rows: &[Row]) -> String {
     let mut s = String::from(
-        "| scene | configuration | bubbles | waves | ms/step | ns/bubble-step | floor | merge | move | waves | bumps | spline |\n\
+        "| scene | configuration | bubbles | waves | ms/step | bubble ns/bubble-step | floor | merge | move | waves | bumps | spline |\n\
          |---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
     );
     for r in rows {
@@ -245,7 +263,7 @@ fn markdown(rows: &[Row]) -> String {
             r.bubbles,
             r.waves,
             r.ms_per_step,
-            1e6 * r.ms_per_step / r.bubbles.max(1.0)
+            r.ns_per_bubble_step()
         );
         for p in Phase::ALL {
             let _ = write!(s, " {:.3} |", r.phase_ms[p as usize]);
