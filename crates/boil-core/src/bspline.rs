@@ -258,22 +258,53 @@ impl Upsampler {
         let fnx = h.len();
         let (jz, k) = (fz / self.factor, fz % self.factor);
         let base = jz + self.first[k];
-        let (w, dw) = (self.w[k], self.dw[k]);
-        let row = |m: usize| &self.along_x[(base + m) * fnx..][..fnx];
-        let (r0, r1, r2, r3) = (row(0), row(1), row(2), row(3));
-        for (x, o) in h.iter_mut().enumerate() {
+        let zr = ZRow {
+            w: self.w[k],
+            dw: self.dw[k],
+            r: four_rows(&self.along_x, base, fnx),
+            d: four_rows(&self.along_x_dt, base, fnx),
+        };
+        zr.run(h, normals);
+    }
+}
+
+/// Rows `base..base + 4` of `src`, rows of `len` values.
+fn four_rows(src: &[f32], base: usize, len: usize) -> [&[f32]; 4] {
+    [0, 1, 2, 3].map(|m| &src[(base + m) * len..][..len])
+}
+
+/// One fine row of the z pass: the z weights (value `w`, slope `dw`) of its
+/// four x-pass rows of values `r` and of x slopes `d`.
+struct ZRow<'a> {
+    w: [f32; 4],
+    dw: [f32; 4],
+    r: [&'a [f32]; 4],
+    d: [&'a [f32]; 4],
+}
+
+impl ZRow<'_> {
+    /// Heights into `h` and, if asked, unit normals (3 per node), in one
+    /// pass over the row.
+    #[inline(always)]
+    fn run(&self, h: &mut [f32], normals: Option<(&mut [f32], f32, f32)>) {
+        let (w, dw) = (self.w, self.dw);
+        let [r0, r1, r2, r3] = self.r.map(|r| &r[..h.len()]);
+        let Some((n, inv_dx, inv_dz)) = normals else {
+            for (x, o) in h.iter_mut().enumerate() {
+                *o = w[0] * r0[x] + w[1] * r1[x] + w[2] * r2[x] + w[3] * r3[x];
+            }
+            return;
+        };
+        let [d0, d1, d2, d3] = self.d.map(|d| &d[..h.len()]);
+        let n = &mut n[..3 * h.len()];
+        for (x, (o, nv)) in h.iter_mut().zip(n.chunks_exact_mut(3)).enumerate() {
             *o = w[0] * r0[x] + w[1] * r1[x] + w[2] * r2[x] + w[3] * r3[x];
-        }
-        let Some((n, inv_dx, inv_dz)) = normals else { return };
-        let drow = |m: usize| &self.along_x_dt[(base + m) * fnx..][..fnx];
-        let (d0, d1, d2, d3) = (drow(0), drow(1), drow(2), drow(3));
-        for (x, o) in n.chunks_exact_mut(3).enumerate() {
             let hx = (w[0] * d0[x] + w[1] * d1[x] + w[2] * d2[x] + w[3] * d3[x]) * inv_dx;
             let hz = (dw[0] * r0[x] + dw[1] * r1[x] + dw[2] * r2[x] + dw[3] * r3[x]) * inv_dz;
             let inv_len = 1.0 / (hx * hx + 1.0 + hz * hz).sqrt();
-            o[0] = -hx * inv_len;
-            o[1] = inv_len;
-            o[2] = -hz * inv_len;
+            nv[0] = -hx * inv_len;
+            nv[1] = inv_len;
+            nv[2] = -hz * inv_len;
         }
     }
 }

@@ -40,24 +40,31 @@ pub fn sin_pi(u: f32) -> f32 {
     v * (S1 + v2 * (S3 + v2 * (S5 + v2 * (S7 + v2 * (S9 + v2 * S11)))))
 }
 
-/// [`sin_pi`] of four lanes at once, bit-identical to it lane by lane (the
-/// same operations in the same order), written so that the compiler turns
-/// it into one vector per step (SSE, wasm SIMD128).
+/// [`sin_pi`] of four lanes at once, bit-identical to it lane by lane: see
+/// [`sin_pi_lanes`].
 #[inline(always)]
 pub fn sin_pi_x4(u: [f32; 4]) -> [f32; 4] {
+    sin_pi_lanes(u)
+}
+
+/// [`sin_pi`] of `L` lanes at once, bit-identical to it lane by lane (the
+/// same operations in the same order), written so that the compiler turns
+/// it into one vector per step (SSE or AVX, wasm SIMD128).
+#[inline(always)]
+pub fn sin_pi_lanes<const L: usize>(u: [f32; L]) -> [f32; L] {
     const S1: f32 = core::f32::consts::PI; // the same f32 as sin_pi's 3.141_592_7
     const S3: f32 = -5.167_712_8;
     const S5: f32 = 2.550_164;
     const S7: f32 = -0.599_264_5;
     const S9: f32 = 0.082_145_89;
     const S11: f32 = -0.007_370_43;
-    let mut v = [0.0f32; 4];
-    for l in 0..4 {
+    let mut v = [0.0f32; L];
+    for l in 0..L {
         let sign = if u[l] < 0.0 { -1.0 } else { 1.0 };
         v[l] = if u[l].abs() > 0.5 { sign - u[l] } else { u[l] };
     }
-    let mut out = [0.0f32; 4];
-    for l in 0..4 {
+    let mut out = [0.0f32; L];
+    for l in 0..L {
         let v2 = v[l] * v[l];
         out[l] = v[l] * (S1 + v2 * (S3 + v2 * (S5 + v2 * (S7 + v2 * (S9 + v2 * S11)))));
     }

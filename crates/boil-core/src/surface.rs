@@ -111,20 +111,6 @@ pub(crate) fn at_least_floor_plus_one(v: f32) -> usize {
     (v.max(0.0) as usize).saturating_add(1)
 }
 
-/// A node index `≥ max(⌈v⌉, 0)` (for the first node of a hole, which must
-/// not start early), without `ceilf`.
-#[inline(always)]
-pub(crate) fn at_least_ceil(v: f32) -> usize {
-    (v.max(0.0) as usize).saturating_add((v > 0.0) as usize)
-}
-
-/// A node index `≤ max(⌊v⌋ + 1, 0)` (one past the last node of a hole,
-/// which must not end late), without `floorf`.
-#[inline(always)]
-pub(crate) fn at_most_floor_plus_one(v: f32) -> usize {
-    v.max(0.0) as usize
-}
-
 /// One bubble's bump, ready to evaluate: amplitude A [m] at the centre,
 /// centre (x, z) [m], squared radius ρ² [m²] and 1 / ρ² [m⁻²].
 #[derive(Clone, Copy, Debug)]

@@ -11,13 +11,11 @@
 //! Storage is struct-of-arrays ([`Waves`]); retirement compacts in place,
 //! keeping the survivors' order, without allocating.
 
-use crate::maths::{cbrt, sin_pi, sin_pi_x4};
+use crate::maths::{cbrt, sin_pi, sin_pi_lanes};
 use crate::par;
 use crate::reflect::{image_coord, max_image_distance};
 use crate::scene::{Container, Waves as WaveParams};
-use crate::surface::{
-    at_least_ceil, at_most_floor_plus_one, band_rows, node_coord, node_range, Grid, RANGE_PAD,
-};
+use crate::surface::{band_rows, node_coord, node_range, Grid, RANGE_PAD};
 
 /// How ring waves are summed onto the surface grid.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -225,142 +223,201 @@ fn ring_of(w: &Waves, k: usize) -> Ring {
 }
 
 /// The fast path: rows `iz0..` of `band`; per wave and image only the rows
-/// where the annulus `[R − w, R + w]` (padded by [`RANGE_PAD`]) meets the
-/// grid's strip `0 ≤ x ≤ nx dx`, and in each row only the outer chord minus
-/// the inner chord. Every node that the per-node test can accept is
-/// visited exactly once; the others visited are left unchanged by it.
+/// that the annulus `[R − w, R + w]` (padded by [`RANGE_PAD`]) reaches, and
+/// in each row only the outer chord minus the inner chord. Every node that
+/// the per-node test can accept is visited exactly once; the others visited
+/// are left unchanged by it.
+///
+/// Runs in 8 lanes (AVX2) where the CPU has them, else in 4 (SSE, wasm
+/// SIMD128); both give the same bits, every lane being [`ring_add`].
 fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
-    let n = order as i32;
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: `annulus_band_avx2` needs nothing but AVX2, and the
+            // running CPU has it (checked just above).
+            unsafe { annulus_band_avx2(w, c, order, grid, iz0, band) };
+            return;
+        }
+    }
+    annulus_lanes::<4>(w, c, order, grid, iz0, band);
+}
+
+/// [`annulus_lanes`] in [`AVX2_LANES`] lanes, compiled for AVX2 (VEX
+/// encoding, blends). FMA stays off, so every product and sum is rounded on
+/// its own, exactly as in [`ring_add`].
+///
+/// # Safety
+///
+/// The running CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn annulus_band_avx2(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
+    annulus_lanes::<AVX2_LANES>(w, c, order, grid, iz0, band);
+}
+
+/// Lanes of the AVX2 build. 8 lanes run about 15 % fewer instructions
+/// (callgrind) but are slower on CPUs that split 256-bit operations in two
+/// (measured on AMD Zen 1: 8.1 ms against 6.7 ms per `paper` wave pass);
+/// any value gives the same bits.
+#[cfg(target_arch = "x86_64")]
+const AVX2_LANES: usize = 4;
+
+/// Most image columns of any reflection order (`2 × 8 + 1`).
+const MAX_IMAGES: usize = 17;
+
+/// [`annulus_band`] in blocks of `L` nodes. Loops run wave, image row `j`,
+/// grid row, image column `i`, so every node still sums its terms in wave
+/// order, then image order, and the chord half-widths of a grid row are
+/// shared by the images of one `j`.
+#[inline(always)]
+fn annulus_lanes<const L: usize>(
+    w: &Waves,
+    c: &Container,
+    order: u32,
+    grid: &Grid,
+    iz0: usize,
+    band: &mut [f32],
+) {
+    let n = (order as i32).min(MAX_IMAGES as i32 / 2);
     let nx = grid.nx;
     let iz1 = iz0 + band.len() / nx;
     let (inv_dx, inv_dz) = (1.0 / grid.dx, 1.0 / grid.dz);
-    // The band's extent [m]: no node of it lies outside.
-    let (x_max, z_lo, z_hi) = (nx as f32 * grid.dx, iz0 as f32 * grid.dz, iz1 as f32 * grid.dz);
+    // The band's extent along z [m]: no node of it lies outside.
+    let (z_lo, z_hi) = (iz0 as f32 * grid.dz, iz1 as f32 * grid.dz);
     // Bound on |cx| + |cz| of every image centre, for the padding.
     let span = (n + 1) as f32 * (c.width.abs() + c.length.abs());
+    let mut cxs = [0.0f32; MAX_IMAGES];
+    let cxs = &mut cxs[..(2 * n + 1) as usize];
     for k in 0..w.len() {
         let ring = ring_of(w, k);
         let pad = RANGE_PAD * (w.x[k].abs() + w.z[k].abs() + span + ring.r + ring.w);
         let ro = ring.r + ring.w + pad;
         let ri = ring.r - ring.w - pad;
         let (ro2, ri2) = (ro * ro, ri * ri);
+        for (cx, i) in cxs.iter_mut().zip(-n..=n) {
+            *cx = image_coord(w.x[k], c.width, i);
+        }
         for j in -n..=n {
             let cz = image_coord(w.z[k], c.length, j);
             if cz + ro < z_lo || cz - ro > z_hi {
                 continue;
             }
-            for i in -n..=n {
-                let cx = image_coord(w.x[k], c.width, i);
-                // Nearest and farthest x of the strip from the centre.
-                let near = (-cx).max(cx - x_max).max(0.0);
-                let far = cx.abs().max((cx - x_max).abs());
-                let hole = if ri > 0.0 { ri2 - far * far } else { -1.0 };
-                for (r_lo, r_hi) in spans(cz, ro2 - near * near, hole, inv_dz, grid.nz) {
-                    for iz in r_lo.max(iz0)..r_hi.min(iz1) {
-                        let ddz = node_coord(iz, grid.dz) - cz;
-                        let ddz2 = ddz * ddz;
-                        let hole = if ri > 0.0 { ri2 - ddz2 } else { -1.0 };
-                        let row = &mut band[(iz - iz0) * nx..][..nx];
-                        for (a, b) in spans(cx, ro2 - ddz2, hole, inv_dx, nx) {
-                            ring_span(row, a, b, grid.dx, cx, ddz2, &ring);
-                        }
-                    }
+            let (r_lo, r_hi) = node_range(cz, ro, inv_dz, grid.nz);
+            for iz in r_lo.max(iz0)..r_hi.min(iz1) {
+                let ddz = node_coord(iz, grid.dz) - cz;
+                let ddz2 = ddz * ddz;
+                let out2 = ro2 - ddz2;
+                if out2 <= 0.0 {
+                    continue;
+                }
+                let in2 = if ri > 0.0 { ri2 - ddz2 } else { 0.0 };
+                let (ho, hi) = (out2.sqrt(), if in2 > 0.0 { in2.sqrt() } else { 0.0 });
+                let halves = [-ho, ho, -hi, hi];
+                let row = &mut band[(iz - iz0) * nx..][..nx];
+                for &cx in cxs.iter() {
+                    let bounds = chord_bounds(cx, halves, inv_dx, nx as f32);
+                    ring_row::<L>(row, bounds, grid.dx, cx, ddz2, &ring);
                 }
             }
         }
     }
 }
 
-/// Nodes of an axis of `n` nodes (spacing `1 / inv_sp`) that may lie within
-/// `√out2` of `c` (padded), less those surely within `√in2` of it (no hole
-/// when `in2 ≤ 0`): up to two ranges `[a, b)`, in increasing order, either
-/// possibly empty. A hole narrower than [`MIN_HOLE`] nodes is not cut out.
-#[inline]
-fn spans(c: f32, out2: f32, in2: f32, inv_sp: f32, n: usize) -> [(usize, usize); 2] {
-    const NONE: (usize, usize) = (0, 0);
-    if out2 <= 0.0 {
-        return [NONE, NONE];
+/// The chord of one row of `n` nodes (spacing `1 / inv_sp`) through a ring
+/// centred at `c`: `[a, b, e0, e1]` with `a..b` the nodes that may lie
+/// within `ho` of `c` (padded) and `e0..e1` those surely within `hi` of it
+/// (the hole, empty when `hi = 0`), for `halves = [−ho, ho, −hi, hi]`.
+///
+/// Node `q` sits at index-space coordinate `q + ½`, so the nodes between
+/// two coordinates `x₀ < x₁` are those from `x₀ / sp` to `x₁ / sp`, each
+/// rounded to the nearest integer. Rounding either way by half a node at
+/// most moves a bound onto a node exactly at `x₀` or `x₁`, which
+/// [`RANGE_PAD`] keeps outside the annulus (or inside its hole). The four
+/// bounds are computed as one vector.
+#[inline(always)]
+fn chord_bounds(c: f32, halves: [f32; 4], inv_sp: f32, n: f32) -> [u32; 4] {
+    let mut out = [0u32; 4];
+    for l in 0..4 {
+        out[l] = node_bound((c + halves[l]) * inv_sp, n);
     }
-    let (a, b) = node_range(c, out2.sqrt(), inv_sp, n);
-    if in2 > 0.0 && a < b {
-        let half = in2.sqrt();
-        // First and one-past-last node with |q − c| ≤ half.
-        let e0 = at_least_ceil((c - half) * inv_sp - 0.5);
-        let e1 = at_most_floor_plus_one((c + half) * inv_sp - 0.5);
-        let (e0, e1) = (e0.clamp(a, b), e1.clamp(a, b));
-        if e1 >= e0 + MIN_HOLE {
-            return [(a, e0), (e1, b)];
-        }
-    }
-    [(a, b), NONE]
+    out
 }
 
-/// Narrowest hole [nodes] worth splitting a row or column range for: below
-/// it, looping over the hole's nodes (which the test leaves unchanged) is
-/// cheaper than a second loop.
-const MIN_HOLE: usize = LANES;
-
-/// Lanes of the span kernel: one SSE / wasm SIMD128 vector of f32.
-const LANES: usize = 4;
+/// The integer nearest to `v` clamped to `[0, n]` (`n ≤ 2²²`, any integer
+/// the scene allows), without a float-to-integer conversion: adding
+/// 1.5 × 2²³ leaves the rounded value in the low mantissa bits.
+#[inline(always)]
+fn node_bound(v: f32, n: f32) -> u32 {
+    const MAGIC: f32 = 12_582_912.0;
+    let v = if v > 0.0 { v } else { 0.0 };
+    let v = if v < n { v } else { n };
+    (v + MAGIC).to_bits().wrapping_sub(MAGIC.to_bits())
+}
 
 /// The bits of −0.0, the exact additive identity.
 const NEG_ZERO: u32 = 0x8000_0000;
 
-/// Adds the ring to nodes `a..b` of one row, in blocks of [`LANES`]
-/// consecutive nodes (spans are short, a few nodes, so a plain loop would
-/// run mostly in its scalar tail). A block that would pass the row's end is
-/// shifted back; its lanes outside `a..b` are left unchanged.
+/// Adds the ring to the nodes `a..b` less the hole `e0..e1` of one row
+/// (`bounds = [a, b, e0, e1]`, see [`chord_bounds`]), in blocks of `L`
+/// consecutive nodes. A block may run past `b` or into the hole: the ring
+/// test rejects those lanes; the next block then starts after the hole. A
+/// block that would pass the row's end is shifted back, its lanes already
+/// done masked off.
 #[inline(always)]
-fn ring_span(row: &mut [f32], a: usize, b: usize, dx: f32, cx: f32, ddz2: f32, ring: &Ring) {
-    if row.len() < LANES {
+fn ring_row<const L: usize>(row: &mut [f32], bounds: [u32; 4], dx: f32, cx: f32, ddz2: f32, ring: &Ring) {
+    let [a, b, e0, e1] = bounds.map(|v| v as usize);
+    if row.len() < L {
         for (ix, o) in row.iter_mut().enumerate().take(b).skip(a) {
             *o = ring_add(*o, node_coord(ix, dx) - cx, ddz2, ring);
         }
         return;
     }
-    let last = row.len() - LANES;
+    let last = row.len() - L;
     let mut s = a;
     while s < b {
-        let start = s.min(last);
-        let block: &mut [f32; LANES] = (&mut row[start..start + LANES]).try_into().expect("LANES nodes");
-        let active = ((s - start) as i32, (b - start).min(LANES) as i32);
-        ring_block(block, start as i32, active, dx, cx, ddz2, ring);
-        s = start + LANES;
+        if s > last {
+            let block: &mut [f32; L] = (&mut row[last..]).try_into().expect("L nodes");
+            ring_block(block, last as i32, (s - last) as i32, dx, cx, ddz2, ring);
+            return;
+        }
+        let block: &mut [f32; L] = (&mut row[s..s + L]).try_into().expect("L nodes");
+        ring_block(block, s as i32, 0, dx, cx, ddz2, ring);
+        s += L;
+        if s >= e0 && s < e1 {
+            s = e1;
+        }
     }
 }
 
-/// [`ring_add`] on the [`LANES`] nodes `first..first + LANES` of a row
-/// whose lanes `l` in `active.0 <= l < active.1` are active; the others
-/// are left unchanged.
+/// [`ring_add`] on the `L` nodes `first..first + L` of a row, lanes below
+/// `lo` left unchanged.
 ///
 /// Per lane this is [`ring_add`] exactly: the same operations, with
-/// [`sin_pi_x4`] for `sin_pi`, and "unchanged" written as `o + (−0.0)`,
+/// [`sin_pi_lanes`] for `sin_pi`, and "unchanged" written as `o + (−0.0)`,
 /// which is `o` bit for bit for every `o` (±0 included), so the block needs
-/// no branch and vectorises. Kept out of line so that its vectorisation
-/// does not depend on what it is inlined into.
-#[inline(never)]
-#[allow(clippy::too_many_arguments)]
-fn ring_block(
-    block: &mut [f32; LANES],
+/// no branch and vectorises.
+#[inline(always)]
+fn ring_block<const L: usize>(
+    block: &mut [f32; L],
     first: i32,
-    active: (i32, i32),
+    lo: i32,
     dx: f32,
     cx: f32,
     ddz2: f32,
     ring: &Ring,
 ) {
-    let mut t = [0.0f32; LANES];
-    let mut u = [0.0f32; LANES];
-    for l in 0..LANES {
+    let mut t = [0.0f32; L];
+    let mut u = [0.0f32; L];
+    for l in 0..L {
         // node_coord(first + l, dx), in i32 lanes.
         let ddx = ((first + l as i32) as f32 + 0.5) * dx - cx;
         t[l] = (ddx * ddx + ddz2).sqrt() - ring.r;
         u[l] = t[l] * ring.inv_w;
     }
-    let sin = sin_pi_x4(u);
-    for l in 0..LANES {
-        let lane = l as i32;
-        let on = (t[l].abs() < ring.w) & (lane >= active.0) & (lane < active.1);
+    let sin = sin_pi_lanes(u);
+    for l in 0..L {
+        let on = (t[l].abs() < ring.w) & (l as i32 >= lo);
         // (ring.h sin) where on, −0.0 elsewhere, as a bit mask: a select
         // here would be turned into a branch around the whole lane.
         let mask = 0u32.wrapping_sub(on as u32);
