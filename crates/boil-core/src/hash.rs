@@ -1,36 +1,50 @@
-//! Uniform-grid spatial hash rebuilt every step by counting sort (after
-//! M. Müller's "ten minute physics" dense hashing).
+//! Uniform-grid spatial index rebuilt every step by counting sort (after
+//! M. Müller's "ten minute physics" dense hashing, with a dense table since
+//! the container bounds space).
 //!
-//! Space is cut into cubes of side `cell`; two points closer than
-//! `layers × cell` lie within `layers` cubes of each other along each axis
-//! (see [`crate::merge`] for how the cell is chosen from the radii).
-//! Cube (i, j, k) goes to bucket `hash(i, j, k) mod table_len`, with
-//! `table_len` = 2 × bubbles. Layout: the bubbles of bucket b are
-//! `entries[start[b]..start[b + 1]]` (`start` has one guard slot at the end).
-//! Because distinct cubes may share a bucket, a query accepts an entry only
-//! if its own cube is the cube being visited, so every neighbour is found
-//! exactly once.
+//! Space `[0, extent]` on each axis is cut into cubes of side `cell`, at
+//! least [`MIN_CUBE_FRACTION`]-limited so the table stays near the point
+//! count. Cube (i, j, k) has the linear index `(k · ny + j) · nx + i`
+//! (x fastest). Build sorts the points by cube into *slots*: the points of
+//! cube c fill slots `start[c]..start[c + 1]` (`start` has one guard slot at
+//! the end), in increasing point index, and the coordinates and radii are
+//! copied into slot order so a sweep over slots reads memory in order.
+//!
+//! The points within half a cube of a point lie in the 2 × 2 × 2 cubes
+//! nearest to it (its own cube and, along each axis, the neighbour on the
+//! side of the cube's centre it lies on); points closer than `layers × cell`
+//! lie within `layers` cubes along each axis. See [`crate::merge`] for how
+//! the cell follows the radii.
 
-/// The hash and its reusable buffers; no allocation once warmed up.
+/// Cubes per point at most: the cell grows when the requested one would
+/// make more, so a sparse cloud never allocates a huge table.
+pub const MAX_CUBES_PER_POINT: f32 = 2.0;
+
+/// The index and its reusable buffers; no allocation once warmed up.
 #[derive(Clone, Debug, Default)]
 pub struct SpatialHash {
     cell: f32,
     inv_cell: f32,
-    table_len: usize,
-    /// Bucket start offsets into `entries`, plus a guard slot.
+    dims: [usize; 3],
+    /// First slot of each cube, plus a guard.
     start: Vec<u32>,
-    /// Bubble indices sorted by bucket.
-    entries: Vec<u32>,
-    /// Cube of each bubble.
-    cube: Vec<[i32; 3]>,
-    /// Bucket of each bubble.
-    bucket: Vec<u32>,
+    /// Point index of each slot.
+    order: Vec<u32>,
+    /// Cube of each point (by point index).
+    cube: Vec<u32>,
+    /// Coordinates and radius of each slot, in slot order.
+    x: Vec<f32>,
+    y: Vec<f32>,
+    z: Vec<f32>,
+    r: Vec<f32>,
+    /// Bit k set where the slot's point lies in the upper half of its cube
+    /// along axis k (x, y, z).
+    frac_high: Vec<u8>,
 }
 
-#[inline]
-fn hash3(c: [i32; 3]) -> u32 {
-    (c[0].wrapping_mul(92_837_111) ^ c[1].wrapping_mul(689_287_499) ^ c[2].wrapping_mul(283_923_481)) as u32
-}
+/// Smallest cube fraction: cubes are never smaller than this share of the
+/// largest extent, which bounds the table for degenerate radii.
+pub const MIN_CUBE_FRACTION: f32 = 1.0 / 4096.0;
 
 impl SpatialHash {
     /// Side of the cubes [m].
@@ -38,79 +52,137 @@ impl SpatialHash {
         self.cell
     }
 
-    /// Cube of a point.
-    #[inline]
-    pub fn cube_of(&self, x: f32, y: f32, z: f32) -> [i32; 3] {
-        [
-            (x * self.inv_cell).floor() as i32,
-            (y * self.inv_cell).floor() as i32,
-            (z * self.inv_cell).floor() as i32,
-        ]
+    /// Number of slots (points).
+    pub fn len(&self) -> usize {
+        self.order.len()
     }
 
-    #[inline]
-    fn bucket_of(&self, c: [i32; 3]) -> usize {
-        hash3(c) as usize & (self.table_len - 1)
+    /// Whether the index is empty.
+    pub fn is_empty(&self) -> bool {
+        self.order.is_empty()
     }
 
-    /// Rebuilds the hash over the points (x[i], y[i], z[i]) with cubes of
-    /// side `cell` [m].
-    pub fn build(&mut self, x: &[f32], y: &[f32], z: &[f32], cell: f32) {
+    /// Point index of slot `s`.
+    #[inline]
+    pub fn point(&self, s: usize) -> usize {
+        self.order[s] as usize
+    }
+
+    /// Position and radius of slot `s`.
+    #[inline]
+    pub fn slot(&self, s: usize) -> ([f32; 3], f32) {
+        ([self.x[s], self.y[s], self.z[s]], self.r[s])
+    }
+
+    /// Rebuilds the index over the points (x[i], y[i], z[i]) of radius r[i],
+    /// all inside `[0, extent]`, with cubes of side at least `cell` [m].
+    pub fn build(&mut self, x: &[f32], y: &[f32], z: &[f32], r: &[f32], extent: [f32; 3], cell: f32) {
         let n = x.len();
-        self.cell = cell;
-        self.inv_cell = 1.0 / cell;
-        self.table_len = (2 * n).next_power_of_two();
-        self.start.clear();
-        self.start.resize(self.table_len + 1, 0);
-        self.cube.clear();
-        self.bucket.clear();
-        for i in 0..n {
-            let c = self.cube_of(x[i], y[i], z[i]);
-            let b = self.bucket_of(c);
-            self.cube.push(c);
-            self.bucket.push(b as u32);
-            self.start[b] += 1;
+        let volume = extent[0] as f64 * extent[1] as f64 * extent[2] as f64;
+        let sparse = (volume / (MAX_CUBES_PER_POINT as f64 * n.max(1) as f64)).cbrt() as f32;
+        let floor = MIN_CUBE_FRACTION * extent[0].max(extent[1]).max(extent[2]);
+        self.cell = cell.max(sparse).max(floor);
+        self.inv_cell = 1.0 / self.cell;
+        for (d, e) in self.dims.iter_mut().zip(extent) {
+            *d = (e * self.inv_cell) as usize + 1;
         }
-        // Exclusive prefix sum, then fill from the back so each bucket's
-        // entries come out in increasing bubble index.
+        let cubes = self.dims[0] * self.dims[1] * self.dims[2];
+        self.start.clear();
+        self.start.resize(cubes + 1, 0);
+        self.cube.clear();
+        for i in 0..n {
+            let c = self.linear(self.cube_of(x[i], y[i], z[i]));
+            self.cube.push(c as u32);
+            self.start[c] += 1;
+        }
         let mut sum = 0u32;
         for s in self.start.iter_mut() {
             sum += *s;
             *s = sum;
         }
-        self.entries.clear();
-        self.entries.resize(n, 0);
+        self.order.clear();
+        self.order.resize(n, 0);
         for i in (0..n).rev() {
-            let b = self.bucket[i] as usize;
-            self.start[b] -= 1;
-            self.entries[self.start[b] as usize] = i as u32;
+            let c = self.cube[i] as usize;
+            self.start[c] -= 1;
+            self.order[self.start[c] as usize] = i as u32;
+        }
+        self.x.clear();
+        self.y.clear();
+        self.z.clear();
+        self.r.clear();
+        self.frac_high.clear();
+        for s in 0..n {
+            let i = self.order[s] as usize;
+            let (px, py, pz) = (x[i], y[i], z[i]);
+            let c = self.cube_of(px, py, pz);
+            let high = |v: f32, ci: usize| ((v * self.inv_cell - ci as f32) >= 0.5) as u8;
+            self.frac_high.push(high(px, c[0]) | high(py, c[1]) << 1 | high(pz, c[2]) << 2);
+            self.x.push(px);
+            self.y.push(py);
+            self.z.push(pz);
+            self.r.push(r[i]);
         }
     }
 
-    /// Calls `f(j)` for every point j in the 27 cubes around point `i`'s
-    /// cube (including i itself), each exactly once. Stops early and returns
-    /// true as soon as `f` returns true.
+    /// Cube of a point, clamped to the grid. Coordinates are container
+    /// coordinates, never negative, so truncation is the floor (and needs no
+    /// library call).
     #[inline]
-    pub fn any_near(&self, i: usize, f: impl FnMut(usize) -> bool) -> bool {
-        self.any_within(i, 1, f)
+    fn cube_of(&self, x: f32, y: f32, z: f32) -> [usize; 3] {
+        debug_assert!(x >= 0.0 && y >= 0.0 && z >= 0.0, "negative coordinate ({x}, {y}, {z})");
+        let at = |v: f32, a: usize| ((v * self.inv_cell) as usize).min(self.dims[a] - 1);
+        [at(x, 0), at(y, 1), at(z, 2)]
     }
 
-    /// As [`SpatialHash::any_near`], over the (2 layers + 1)³ cubes around
-    /// point `i`'s cube: every point closer to i than `layers` × cell.
     #[inline]
-    pub fn any_within(&self, i: usize, layers: i32, mut f: impl FnMut(usize) -> bool) -> bool {
-        let c = self.cube[i];
-        for dz in -layers..=layers {
-            for dy in -layers..=layers {
-                for dx in -layers..=layers {
-                    let nc = [c[0] + dx, c[1] + dy, c[2] + dz];
-                    let b = self.bucket_of(nc);
-                    let (s, e) = (self.start[b] as usize, self.start[b + 1] as usize);
-                    for &j in &self.entries[s..e] {
-                        let j = j as usize;
-                        if self.cube[j] == nc && f(j) {
-                            return true;
-                        }
+    fn linear(&self, c: [usize; 3]) -> usize {
+        (c[2] * self.dims[1] + c[1]) * self.dims[0] + c[0]
+    }
+
+    /// Calls `f(t)` for every slot t in the 2 × 2 × 2 cubes nearest to slot
+    /// s's point, each exactly once: a superset of the points within half a
+    /// cube of it. Stops early and returns true as soon as `f` returns true.
+    #[inline]
+    pub fn any_near(&self, s: usize, mut f: impl FnMut(usize) -> bool) -> bool {
+        let c = self.cube_of(self.x[s], self.y[s], self.z[s]);
+        let h = self.frac_high[s];
+        let range = |a: usize| {
+            if h & (1 << a) != 0 {
+                (c[a], (c[a] + 1).min(self.dims[a] - 1))
+            } else {
+                (c[a].saturating_sub(1), c[a])
+            }
+        };
+        self.visit_box(range(0), range(1), range(2), &mut f)
+    }
+
+    /// As [`SpatialHash::any_near`], over the cubes within `layers` of slot
+    /// s's cube along each axis: every point closer than `layers` × cell.
+    #[inline]
+    pub fn any_within(&self, s: usize, layers: usize, mut f: impl FnMut(usize) -> bool) -> bool {
+        let c = self.cube_of(self.x[s], self.y[s], self.z[s]);
+        let range = |a: usize| (c[a].saturating_sub(layers), (c[a] + layers).min(self.dims[a] - 1));
+        self.visit_box(range(0), range(1), range(2), &mut f)
+    }
+
+    /// Visits the slots of the cubes in the inclusive ranges; x-adjacent
+    /// cubes are contiguous in slot order, so each x-run is one slice.
+    #[inline]
+    fn visit_box(
+        &self,
+        (x0, x1): (usize, usize),
+        (y0, y1): (usize, usize),
+        (z0, z1): (usize, usize),
+        f: &mut impl FnMut(usize) -> bool,
+    ) -> bool {
+        for cz in z0..=z1 {
+            for cy in y0..=y1 {
+                let row = self.linear([0, cy, cz]);
+                let (a, b) = (self.start[row + x0] as usize, self.start[row + x1 + 1] as usize);
+                for t in a..b {
+                    if f(t) {
+                        return true;
                     }
                 }
             }
@@ -133,22 +205,40 @@ mod tests {
             (0..n).map(|_| rng.range_f32(0.0, 0.1)).collect(),
             (0..n).map(|_| rng.range_f32(0.0, 0.1)).collect(),
         );
+        let r = vec![0.0; n];
         let mut h = SpatialHash::default();
-        let cell = 0.01;
-        h.build(&x, &y, &z, cell);
-        for i in 0..n {
+        h.build(&x, &y, &z, &r, [0.1, 0.1, 0.1], 0.01);
+        let cell = h.cell();
+        for s in 0..n {
+            let i = h.point(s);
             let mut seen = vec![0u32; n];
-            h.any_near(i, |j| {
-                seen[j] += 1;
+            h.any_near(s, |t| {
+                seen[h.point(t)] += 1;
+                false
+            });
+            let mut seen_within = vec![0u32; n];
+            h.any_within(s, 2, |t| {
+                seen_within[h.point(t)] += 1;
                 false
             });
             for j in 0..n {
                 let d2 = (x[i] - x[j]).powi(2) + (y[i] - y[j]).powi(2) + (z[i] - z[j]).powi(2);
-                if d2 <= cell * cell {
+                if d2 <= 0.25 * cell * cell {
                     assert_eq!(seen[j], 1, "point {j} near {i} seen {} times", seen[j]);
                 }
-                assert!(seen[j] <= 1);
+                if d2 <= 4.0 * cell * cell {
+                    assert_eq!(seen_within[j], 1, "point {j} within 2 cells of {i}");
+                }
+                assert!(seen[j] <= 1 && seen_within[j] <= 1);
             }
         }
+    }
+
+    #[test]
+    fn a_sparse_cloud_gets_larger_cubes() {
+        let x = [0.0, 100.0];
+        let mut h = SpatialHash::default();
+        h.build(&x, &x, &x, &[0.0, 0.0], [100.0, 100.0, 100.0], 1e-3);
+        assert!(h.start.len() <= 64, "{} cubes for 2 points", h.start.len());
     }
 }

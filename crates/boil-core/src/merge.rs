@@ -45,32 +45,46 @@ fn cut_radius(b: &Bubbles) -> f32 {
     b.radius.iter().copied().filter(|&r| r <= limit).fold(0.0, f32::max)
 }
 
-/// Calls `f(j)` for every touching pair that bubble i owns, until `f`
-/// returns true (then returns true). Each pair has exactly one owner:
-/// a small bubble (r ≤ r_cut) owns its pairs with later small bubbles, found
-/// in the 27 cubes around it (cube side 2 r_cut ≥ r_i + r_j); a large bubble
-/// owns its pairs with every small bubble and with later large ones, found
-/// in as many layers of cubes as its radius needs.
+/// Calls `f(t)` for every slot t that touches slot s and whose pair slot s
+/// owns, until `f` returns true (then returns true). Each pair has exactly
+/// one owner: a small bubble (r ≤ r_cut) owns its pairs with small bubbles
+/// of later slots, found in the 8 nearest cubes (cube side over 4 r_cut, so
+/// r_i + r_j is under half a cube); a large bubble owns its pairs with every
+/// small bubble and with large bubbles of later slots, found in as many
+/// layers of cubes as its radius needs.
 #[inline]
-#[allow(clippy::too_many_arguments)]
 fn owned_pairs(
     hash: &SpatialHash,
-    b: &Bubbles,
     r_cut: f32,
     r_max: f32,
-    i: usize,
+    s: usize,
     mut f: impl FnMut(usize) -> bool,
 ) -> bool {
-    let ri = b.radius[i];
-    if ri <= r_cut {
-        hash.any_near(i, |j| j > i && b.radius[j] <= r_cut && touching(b, i, j) && f(j))
+    let (p, r) = hash.slot(s);
+    let touches = |t: usize| {
+        let (q, rt) = hash.slot(t);
+        let (dx, dy, dz) = (p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+        let rr = r + rt;
+        // The same arithmetic as `touching`, so both methods agree bit for bit.
+        dx * dx + dy * dy + dz * dz <= rr * rr
+    };
+    if r <= r_cut {
+        hash.any_near(s, |t| t > s && hash.slot(t).1 <= r_cut && touches(t) && f(t))
     } else {
-        // A large bubble's partners lie within r_i + r_max of it.
-        let reach = ri + r_max;
-        let layers = (reach / hash.cell()) as i32 + 1;
-        hash.any_within(i, layers, |j| (b.radius[j] <= r_cut || j > i) && j != i && touching(b, i, j) && f(j))
+        // A large bubble's partners lie within r + r_max of it.
+        let layers = ((r + r_max) / hash.cell()) as usize + 1;
+        hash.any_within(s, layers, |t| t != s && (hash.slot(t).1 <= r_cut || t > s) && touches(t) && f(t))
     }
 }
+
+/// Largest value of a column (0 when empty).
+fn max_of(v: &[f32]) -> f32 {
+    v.iter().copied().fold(0.0, f32::max)
+}
+
+/// Cube side as a multiple of r_cut: a little over 4, so that two small
+/// bubbles that touch are always within half a cube of each other.
+const CELL_PER_R_CUT: f32 = 4.1;
 
 /// Smallest hash cube [m], so that a scene of tiny bubbles cannot ask for
 /// billions of cubes per metre.
@@ -118,24 +132,28 @@ impl Merger {
             MergeMethod::Hash => {
                 let r_cut = cut_radius(b);
                 let r_max = b.max_radius();
-                let cell = (2.0 * r_cut).max(MIN_CELL);
-                self.hash.build(&b.x, &b.y, &b.z, cell);
+                // Small pairs touch within r_i + r_j ≤ 2 r_cut, under half a
+                // cube (with a margin for rounding at the half-cube test).
+                let cell = (CELL_PER_R_CUT * r_cut).max(MIN_CELL);
+                let extent = [max_of(&b.x), max_of(&b.y), max_of(&b.z)].map(|e| e.max(MIN_CELL));
+                self.hash.build(&b.x, &b.y, &b.z, &b.radius, extent, cell);
                 self.flags.clear();
                 self.flags.resize(n, 0);
                 let hash = &self.hash;
-                // Pass 1 (parallel): which bubbles own a touching pair.
+                // Pass 1 (parallel, in slot order): which slots own a pair.
                 crate::par::for_chunks_mut(&mut self.flags, BUBBLES_PER_TASK, |c, flags| {
                     let base = c * BUBBLES_PER_TASK;
                     for (k, f) in flags.iter_mut().enumerate() {
-                        let i = base + k;
-                        *f = owned_pairs(hash, b, r_cut, r_max, i, |_| true) as u8;
+                        *f = owned_pairs(hash, r_cut, r_max, base + k, |_| true) as u8;
                     }
                 });
-                // Pass 2 (serial, few bubbles): list their pairs.
-                for i in 0..n {
-                    if self.flags[i] != 0 {
+                // Pass 2 (serial, few slots): list their pairs.
+                for s in 0..n {
+                    if self.flags[s] != 0 {
                         let pairs = &mut self.pairs;
-                        owned_pairs(hash, b, r_cut, r_max, i, |j| {
+                        let i = hash.point(s);
+                        owned_pairs(hash, r_cut, r_max, s, |t| {
+                            let j = hash.point(t);
                             pairs.push((i.min(j) as u32, i.max(j) as u32));
                             false
                         });
