@@ -135,10 +135,10 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
                 let label = format!("naive, {max_threads} thread{}", plural(max_threads));
                 let row = time(&sim, spec.name, &label, max_threads, steps, Some(reference))?;
                 print_row(&row);
-                let fast = rows.iter().rev().find(|r| r.scene == spec.name && r.config.ends_with(&format!(
-                    "{max_threads} thread{}",
-                    plural(max_threads)
-                )));
+                let fast = rows.iter().rev().find(|r| {
+                    r.scene == spec.name
+                        && r.config.ends_with(&format!("{max_threads} thread{}", plural(max_threads)))
+                });
                 if let Some(f) = fast {
                     println!(
                         "  speed-up over naive: step {:.1}x, merge {:.1}x, waves {:.1}x",
@@ -227,7 +227,7 @@ fn time(
 }
 
 impl Row {
-    /// Cost of the bubble phases (merge and move) per bubble and step [ns]:
+    /// Cost of the bubble phases (merge and move) per bubble and step \[ns\]:
     /// the figure that must stay flat as the bubble count grows.
     fn ns_per_bubble_step(&self) -> f64 {
         let bubble_ms = self.phase_ms[Phase::Merge as usize] + self.phase_ms[Phase::Move as usize];

@@ -24,7 +24,7 @@ pub struct Interval {
     pub detached: usize,
     /// Bubbles popped.
     pub popped: usize,
-    /// Sum over the steps of each phase's wall time [s].
+    /// Sum over the steps of each phase's wall time \[s\].
     pub phase_seconds: [f64; 6],
 }
 
@@ -48,7 +48,7 @@ impl Interval {
 pub struct FrameClock {
     /// Frames per second.
     pub fps: f64,
-    /// Simulation step [s].
+    /// Simulation step \[s\].
     pub dt: f64,
     /// Number of frames.
     pub frames: usize,
@@ -63,11 +63,6 @@ impl FrameClock {
     /// Steps that must have been taken when frame `k` is taken.
     pub fn step_of(&self, k: usize) -> u64 {
         (k as f64 / self.fps / self.dt).round() as u64
-    }
-
-    /// Time [s] frame `k` stands for.
-    pub fn time_of(&self, k: usize) -> f64 {
-        k as f64 / self.fps
     }
 }
 

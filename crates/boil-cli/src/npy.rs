@@ -44,11 +44,8 @@ pub fn f32_array(shape: &[usize], data: &[f32]) -> Vec<u8> {
 /// A 1-D array of `n` packed records with `fields`; `payload` holds the
 /// records back to back.
 pub fn records(fields: &[Field], n: usize, payload: &[u8]) -> Vec<u8> {
-    let descr = fields
-        .iter()
-        .map(|f| format!("('{}', '{}')", f.name, f.dtype))
-        .collect::<Vec<_>>()
-        .join(", ");
+    let descr =
+        fields.iter().map(|f| format!("('{}', '{}')", f.name, f.dtype)).collect::<Vec<_>>().join(", ");
     npy(&format!("[{descr}]"), &[n], payload)
 }
 

@@ -50,8 +50,9 @@ pub fn run(args: &RunArgs) -> Result<()> {
 
     let stats_path = out.join("stats.jsonl");
     let stats_tmp = output::tmp_path(&stats_path);
-    let mut stats =
-        std::io::BufWriter::new(std::fs::File::create(&stats_tmp).map_err(|e| io("cannot create", &stats_tmp, e))?);
+    let mut stats = std::io::BufWriter::new(
+        std::fs::File::create(&stats_tmp).map_err(|e| io("cannot create", &stats_tmp, e))?,
+    );
     let bar = crate::progress::bar(clock.frames as u64, "frames");
     let mut bubble_bytes = Vec::new();
     frames::drive(&mut sim, &clock, |k, sim, iv| -> Result<()> {
@@ -158,7 +159,13 @@ fn mean(v: &[f32]) -> f64 {
     v.iter().map(|&x| x as f64).sum::<f64>() / v.len().max(1) as f64
 }
 
-fn write_manifest(out: &Path, sim: &Simulation, clock: &FrameClock, args: &RunArgs, complete: bool) -> Result<()> {
+fn write_manifest(
+    out: &Path,
+    sim: &Simulation,
+    clock: &FrameClock,
+    args: &RunArgs,
+    complete: bool,
+) -> Result<()> {
     let sc = sim.scene();
     let fine = sim.fine_surface();
     let f = sim.floor();

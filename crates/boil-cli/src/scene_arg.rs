@@ -34,7 +34,7 @@ pub fn preset(name: &str) -> Result<Scene> {
 
 fn from_file(path: &Path) -> Result<Scene> {
     let bytes = std::fs::read(path).map_err(|e| crate::error::io("cannot read scene", path, e))?;
-    let text = String::from_utf8(bytes)
-        .map_err(|_| Error(format!("scene {} is not UTF-8 text", path.display())))?;
+    let text =
+        String::from_utf8(bytes).map_err(|_| Error(format!("scene {} is not UTF-8 text", path.display())))?;
     Scene::from_toml_str(&text).map_err(|e| Error(format!("{}: {e}", path.display())))
 }

@@ -20,7 +20,7 @@ use std::time::Duration;
 pub const DEFAULT_PORT: u16 = 8420;
 /// URL path at which a scene file given on the command line is served.
 const SCENE_PATH: &str = "/scene.toml";
-/// Longest request head read [bytes]; longer requests are refused.
+/// Longest request head read \[bytes\]; longer requests are refused.
 const MAX_HEAD: usize = 16 * 1024;
 /// A client that sends nothing for this long is dropped.
 const READ_TIMEOUT: Duration = Duration::from_secs(10);

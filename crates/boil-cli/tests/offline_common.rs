@@ -45,7 +45,7 @@ pub fn boil_ok(args: &[&str]) -> String {
     err
 }
 
-/// An RGB image with channels in [0, 1].
+/// An RGB image with channels in \[0, 1\].
 pub struct Image {
     pub width: usize,
     pub height: usize,

@@ -8,7 +8,7 @@ mod offline_common;
 use offline_common::*;
 use std::path::Path;
 
-/// The default scene's pot [m] (scenes/default.toml).
+/// The default scene's pot \[m\] (scenes/default.toml).
 const W: f64 = 0.24;
 const L: f64 = 0.24;
 const DEPTH: f64 = 0.10;
@@ -213,10 +213,11 @@ fn a_short_clip_is_h264_yuv420p_with_every_frame_and_resumes_after_an_interrupti
     let rendered: Vec<&str> =
         log.lines().filter(|l| l.starts_with("frame ") && l.contains("rendered")).collect();
     assert_eq!(rendered.len(), 2, "only the two missing frames are rendered: {rendered:?}");
-    assert!(
-        rendered[0].starts_with("frame 1 of 5") && rendered[1].starts_with("frame 3 of 5"),
-        "{rendered:?}"
-    );
+    // Frames render in parallel, so they may finish in either order.
+    let mut which: Vec<&str> =
+        rendered.iter().map(|l| &l[..l.find(" rendered").unwrap_or(l.len())]).collect();
+    which.sort_unstable();
+    assert_eq!(which, ["frame 1 of 5", "frame 3 of 5"], "{rendered:?}");
     assert_eq!([stamp(0), stamp(2), stamp(4)], kept, "finished frames are not rendered again");
     assert!(!frames.join("frame_000003.partial.png").exists());
     assert!(probe(&out).lines().any(|l| l == "nb_read_frames=5"));

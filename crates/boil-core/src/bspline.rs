@@ -104,7 +104,7 @@ pub struct Upsampler {
     first: Vec<usize>,
     /// Per sub-sample k: value weights of its four control points.
     w: Vec<[f32; 4]>,
-    /// Per sub-sample k: d/dt weights of its four control points [1/index].
+    /// Per sub-sample k: d/dt weights of its four control points \[1/index\].
     dw: Vec<[f32; 4]>,
     /// Padded control points, `(nz + 4) × (nx + 4)`, row-major.
     ctrl: Vec<f32>,
@@ -166,7 +166,7 @@ impl Upsampler {
         self.factor
     }
 
-    /// Writes the fine heights [m] (and unit normals, 3 per node (x, y, z),
+    /// Writes the fine heights \[m\] (and unit normals, 3 per node (x, y, z),
     /// if given) of the coarse field `coarse` on `grid`. `fine` holds
     /// `fine_grid(grid).len()` values, `normals` three times that.
     /// Normals are `normalize(−∂h/∂x, 1, −∂h/∂z)` in world units.

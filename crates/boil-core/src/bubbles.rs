@@ -17,27 +17,27 @@ pub(crate) const BUBBLES_PER_TASK: usize = 8192;
 /// The live bubbles.
 #[derive(Clone, Debug, Default)]
 pub struct Bubbles {
-    /// Centre x [m].
+    /// Centre x \[m\].
     pub x: Vec<f32>,
-    /// Centre y [m].
+    /// Centre y \[m\].
     pub y: Vec<f32>,
-    /// Centre z [m].
+    /// Centre z \[m\].
     pub z: Vec<f32>,
-    /// Velocity x [m/s].
+    /// Velocity x \[m/s\].
     pub vx: Vec<f32>,
-    /// Velocity y [m/s].
+    /// Velocity y \[m/s\].
     pub vy: Vec<f32>,
-    /// Velocity z [m/s].
+    /// Velocity z \[m/s\].
     pub vz: Vec<f32>,
-    /// Radius [m], updated after every move.
+    /// Radius \[m\], updated after every move.
     pub radius: Vec<f32>,
-    /// Size [quanta].
+    /// Size \[quanta\].
     pub size: Vec<u32>,
     /// ∛size, cached.
     pub cbrt_size: Vec<f32>,
-    /// Temperature [°C].
+    /// Temperature \[°C\].
     pub temp: Vec<f32>,
-    /// Age [s].
+    /// Age \[s\].
     pub age: Vec<f32>,
     /// [`ATTACHED`] or [`FREE`].
     pub phase: Vec<u8>,
@@ -50,21 +50,21 @@ pub struct Bubbles {
 /// Constants of the motion law, derived once per step from the scene.
 #[derive(Clone, Copy, Debug)]
 pub struct Motion {
-    /// dt [s].
+    /// dt \[s\].
     pub dt: f32,
-    /// c1 [m⁻³ s⁻²].
+    /// c1 \[m⁻³ s⁻²\].
     pub c1: f32,
-    /// c2 [m].
+    /// c2 \[m\].
     pub c2: f32,
-    /// h_c [m].
+    /// h_c \[m\].
     pub h_c: f32,
     /// e^(−λ dt): per-step factor of the horizontal velocity.
     pub decay: f32,
-    /// Cap on the rise speed [m/s]; infinite when the scene says 0.
+    /// Cap on the rise speed \[m/s\]; infinite when the scene says 0.
     pub v_max: f32,
-    /// Container extent along x [m].
+    /// Container extent along x \[m\].
     pub width: f32,
-    /// Container extent along z [m].
+    /// Container extent along z \[m\].
     pub length: f32,
 }
 
@@ -84,7 +84,7 @@ impl Motion {
         }
     }
 
-    /// r = c2 (1 + y/h_c) ∛s [m]. PAPER: §3.2.3.
+    /// r = c2 (1 + y/h_c) ∛s \[m\]. PAPER: §3.2.3.
     #[inline]
     pub fn radius(&self, y: f32, cbrt_size: f32) -> f32 {
         self.c2 * (1.0 + y / self.h_c) * cbrt_size
@@ -142,7 +142,7 @@ impl Bubbles {
         self.kill.push(0);
     }
 
-    /// Adds one quantum generated at `temp` [°C] to bubble `i`.
+    /// Adds one quantum generated at `temp` \[°C\] to bubble `i`.
     pub fn grow(&mut self, i: usize, m: &Motion, temp: f32) {
         let s = self.size[i] as f32;
         self.temp[i] = (self.temp[i] * s + temp) / (s + 1.0);
@@ -151,12 +151,12 @@ impl Bubbles {
         self.radius[i] = m.radius(self.y[i], self.cbrt_size[i]);
     }
 
-    /// Total size of the live bubbles [quanta].
+    /// Total size of the live bubbles \[quanta\].
     pub fn total_quanta(&self) -> u64 {
         self.size.iter().map(|&s| s as u64).sum()
     }
 
-    /// Largest radius [m] (0 when empty).
+    /// Largest radius \[m\] (0 when empty).
     pub fn max_radius(&self) -> f32 {
         self.radius.iter().copied().fold(0.0, f32::max)
     }
@@ -343,7 +343,7 @@ fn integrate_one(
     *age += m.dt;
 }
 
-/// Keeps a coordinate `c` of a bubble of radius `r` inside [0, extent].
+/// Keeps a coordinate `c` of a bubble of radius `r` inside \[0, extent\].
 #[inline]
 fn wall(c: &mut f32, v: &mut f32, r: f32, extent: f32) {
     let (lo, hi) = if 2.0 * r < extent { (r, extent - r) } else { (extent / 2.0, extent / 2.0) };

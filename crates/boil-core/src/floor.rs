@@ -2,7 +2,7 @@
 //! generation.
 //!
 //! Each step, in this order:
-//! 1. heat input: `T' = T + (q − k_loss (T − T_initial)) dt`, with q [°C/s]
+//! 1. heat input: `T' = T + (q − k_loss (T − T_initial)) dt`, with q \[°C/s\]
 //!    the heating rate of the sources whose shape holds the cell's centre;
 //! 2. generation: every cell with `T' ≥ t_boil` (the paper's 100 °C) spawns
 //!    one bubble at a uniformly random point inside it, in row-major order;
@@ -26,13 +26,13 @@ pub struct FloorGrid {
     pub nx: usize,
     /// Cells along z.
     pub nz: usize,
-    /// Cell size along x [m].
+    /// Cell size along x \[m\].
     pub dx: f32,
-    /// Cell size along z [m].
+    /// Cell size along z \[m\].
     pub dz: f32,
-    /// Temperatures [°C], `iz * nx + ix`.
+    /// Temperatures \[°C\], `iz * nx + ix`.
     pub t: Vec<f32>,
-    /// Heating rate [°C/s] of each cell, from the heat sources.
+    /// Heating rate \[°C/s\] of each cell, from the heat sources.
     q: Vec<f32>,
     /// Scratch: the heated field T' (input of diffusion).
     heated: Vec<f32>,
@@ -84,12 +84,12 @@ impl FloorGrid {
         }
     }
 
-    /// Centre of cell `(ix, iz)` [m].
+    /// Centre of cell `(ix, iz)` \[m\].
     pub fn cell_centre(&self, ix: usize, iz: usize) -> (f32, f32) {
         ((ix as f32 + 0.5) * self.dx, (iz as f32 + 0.5) * self.dz)
     }
 
-    /// Heating rate [°C/s] of every cell.
+    /// Heating rate \[°C/s\] of every cell.
     pub fn heating_rates(&self) -> &[f32] {
         &self.q
     }
@@ -126,7 +126,7 @@ impl FloorGrid {
         }
     }
 
-    /// (min, mean, max) temperature [°C].
+    /// (min, mean, max) temperature \[°C\].
     pub fn min_mean_max(&self) -> (f32, f32, f32) {
         let (mut lo, mut hi, mut sum) = (f32::INFINITY, f32::NEG_INFINITY, 0.0f64);
         for &t in &self.t {

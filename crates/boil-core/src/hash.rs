@@ -47,7 +47,7 @@ pub struct SpatialHash {
 pub const MIN_CUBE_FRACTION: f32 = 1.0 / 4096.0;
 
 impl SpatialHash {
-    /// Side of the cubes [m].
+    /// Side of the cubes \[m\].
     pub fn cell(&self) -> f32 {
         self.cell
     }
@@ -74,8 +74,8 @@ impl SpatialHash {
         ([self.x[s], self.y[s], self.z[s]], self.r[s])
     }
 
-    /// Rebuilds the index over the points (x[i], y[i], z[i]) of radius r[i],
-    /// all inside `[0, extent]`, with cubes of side at least `cell` [m].
+    /// Rebuilds the index over the points (x\[i\], y\[i\], z\[i\]) of radius r\[i\],
+    /// all inside `[0, extent]`, with cubes of side at least `cell` \[m\].
     pub fn build(&mut self, x: &[f32], y: &[f32], z: &[f32], r: &[f32], extent: [f32; 3], cell: f32) {
         let n = x.len();
         let volume = extent[0] as f64 * extent[1] as f64 * extent[2] as f64;

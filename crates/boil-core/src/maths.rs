@@ -20,9 +20,9 @@ pub fn exp(x: f32) -> f32 {
     libm::expf(x)
 }
 
-/// sin(π u) for u ∈ [−1, 1], to within 1e-6 absolute.
+/// sin(π u) for u ∈ \[−1, 1\], to within 1e-6 absolute.
 ///
-/// Folds u into [−½, ½] with sin(π u) = sin(π (±1 − u)) and evaluates the
+/// Folds u into \[−½, ½\] with sin(π u) = sin(π (±1 − u)) and evaluates the
 /// Taylor series of sin(π v) to v¹¹ (truncation below 6e-8 there). Eight
 /// multiplications, no branches the optimiser cannot turn into selects.
 #[inline]

@@ -86,7 +86,7 @@ fn max_of(v: &[f32]) -> f32 {
 /// bubbles that touch are always within half a cube of each other.
 const CELL_PER_R_CUT: f32 = 4.1;
 
-/// Smallest hash cube [m], so that a scene of tiny bubbles cannot ask for
+/// Smallest hash cube \[m\], so that a scene of tiny bubbles cannot ask for
 /// billions of cubes per metre.
 const MIN_CELL: f32 = 1e-5;
 

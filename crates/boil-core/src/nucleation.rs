@@ -27,23 +27,35 @@ pub struct FloorIndex {
     start: Vec<u32>,
     entries: Vec<u32>,
     cell: Vec<u32>,
+    /// Cells to search on each side of a point's cell: enough to reach the
+    /// largest attached bubble's footprint.
+    layers: usize,
 }
 
 impl FloorIndex {
     /// Rebuilds the index over the attached bubbles of `b` on a floor of
-    /// `nx × nz` cells of `dx × dz` [m].
+    /// `nx × nz` cells of `dx × dz` \[m\].
     pub fn build(&mut self, b: &Bubbles, nx: usize, nz: usize, dx: f32, dz: f32) {
         (self.nx, self.nz, self.dx, self.dz) = (nx, nz, dx, dz);
         self.start.clear();
         self.start.resize(nx * nz + 1, 0);
         self.cell.clear();
+        let (mut r_max, mut any) = (0.0f32, false);
         for i in 0..b.len() {
-            let c = if b.phase[i] == ATTACHED { self.cell_of(b.x[i], b.z[i]) as u32 } else { u32::MAX };
+            let attached = b.phase[i] == ATTACHED;
+            if attached {
+                r_max = r_max.max(b.radius[i]);
+                any = true;
+            }
+            let c = if attached { self.cell_of(b.x[i], b.z[i]) as u32 } else { u32::MAX };
             self.cell.push(c);
             if c != u32::MAX {
                 self.start[c as usize] += 1;
             }
         }
+        // A footprint of radius r around a centre in cell c reaches at most
+        // ⌊r / cell⌋ + 1 cells away.
+        self.layers = if any { (r_max / dx.min(dz)) as usize + 1 } else { 0 };
         let mut sum = 0;
         for s in self.start.iter_mut() {
             sum += *s;
@@ -67,22 +79,25 @@ impl FloorIndex {
     }
 
     /// The attached bubble (smallest id) whose footprint covers (x, z), if
-    /// any. Bubbles are searched in the 5 × 5 cells around the point, so a
-    /// bubble is found if its radius is below two cell widths.
+    /// any.
     pub fn covering(&self, b: &Bubbles, x: f32, z: f32) -> Option<usize> {
+        if self.layers == 0 {
+            return None;
+        }
         let c = self.cell_of(x, z);
-        let (cx, cz) = ((c % self.nx) as isize, (c / self.nx) as isize);
+        let (cx, cz) = (c % self.nx, c / self.nx);
+        let l = self.layers;
         let mut best: Option<usize> = None;
-        for jz in (cz - 2).max(0)..=(cz + 2).min(self.nz as isize - 1) {
-            for jx in (cx - 2).max(0)..=(cx + 2).min(self.nx as isize - 1) {
-                let cell = jz as usize * self.nx + jx as usize;
-                for &i in &self.entries[self.start[cell] as usize..self.start[cell + 1] as usize] {
-                    let i = i as usize;
-                    let (ddx, ddz) = (b.x[i] - x, b.z[i] - z);
-                    let r = b.radius[i];
-                    if ddx * ddx + ddz * ddz < r * r && best.is_none_or(|k| b.id[i] < b.id[k]) {
-                        best = Some(i);
-                    }
+        for jz in cz.saturating_sub(l)..=(cz + l).min(self.nz - 1) {
+            let row = jz * self.nx;
+            let (a, e) = (row + cx.saturating_sub(l), row + (cx + l).min(self.nx - 1) + 1);
+            // The cells of a row are contiguous in the index: one slice.
+            for &i in &self.entries[self.start[a] as usize..self.start[e] as usize] {
+                let i = i as usize;
+                let (ddx, ddz) = (b.x[i] - x, b.z[i] - z);
+                let r = b.radius[i];
+                if ddx * ddx + ddz * ddz < r * r && best.is_none_or(|k| b.id[i] < b.id[k]) {
+                    best = Some(i);
                 }
             }
         }

@@ -20,7 +20,7 @@
 use crate::scene::Container;
 use crate::surface::Grid;
 
-/// Coordinate [m] of image `i` of the point `c` [m] on an axis `[0, extent]`.
+/// Coordinate \[m\] of image `i` of the point `c` \[m\] on an axis `[0, extent]`.
 ///
 /// ```
 /// use boil_core::reflect::image_coord;
@@ -96,13 +96,13 @@ impl Iterator for Images {
 
 impl ExactSizeIterator for Images {}
 
-/// Centre [m] of image `(i, j)` of the point `(x, z)` [m] in container `c`.
+/// Centre \[m\] of image `(i, j)` of the point `(x, z)` \[m\] in container `c`.
 #[inline]
 pub fn image_centre(x: f32, z: f32, c: &Container, i: i32, j: i32) -> (f32, f32) {
     (image_coord(x, c.width, i), image_coord(z, c.length, j))
 }
 
-/// The largest distance [m] from any image centre of `(x, z)` of reflection
+/// The largest distance \[m\] from any image centre of `(x, z)` of reflection
 /// order `order` to any point of the container. A ring whose inner edge
 /// `R − w` is beyond it no longer touches the container, nor does any of
 /// its images.

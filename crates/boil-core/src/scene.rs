@@ -52,12 +52,12 @@ pub struct Scene {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Container {
-    /// Inner extent along x [m]. Default 0.24, range [0.01, 100].
+    /// Inner extent along x \[m\]. Default 0.24, range \[0.01, 100\].
     pub width: f32,
-    /// Inner extent along z [m]. Default 0.24, range [0.01, 100].
+    /// Inner extent along z \[m\]. Default 0.24, range \[0.01, 100\].
     pub length: f32,
-    /// Depth of the still water h_c [m] (the paper's "height of the
-    /// container"). Default 0.10, range [0.005, 100].
+    /// Depth of the still water h_c \[m\] (the paper's "height of the
+    /// container"). Default 0.10, range \[0.005, 100\].
     pub water_depth: f32,
 }
 
@@ -65,8 +65,8 @@ pub struct Container {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Time {
-    /// Fixed step dt [s]. Rates that the paper gives per step are rate × dt.
-    /// Default 1/60, range [1e-5, 0.1].
+    /// Fixed step dt \[s\]. Rates that the paper gives per step are rate × dt.
+    /// Default 1/60, range \[1e-5, 0.1\].
     pub dt: f32,
 }
 
@@ -74,54 +74,54 @@ pub struct Time {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Floor {
-    /// Cells along x. Default 80, range [2, 4096].
+    /// Cells along x. Default 80, range \[2, 4096\].
     pub nx: u32,
-    /// Cells along z. Default 80, range [2, 4096].
+    /// Cells along z. Default 80, range \[2, 4096\].
     pub nz: u32,
-    /// T_initial [°C]: mean initial floor temperature. Default 96, range [0, 100].
+    /// T_initial \[°C\]: mean initial floor temperature. Default 96, range \[0, 100\].
     pub t_initial: f32,
-    /// Half-width of the uniform initial noise [°C] (the paper's rand[-5, 5]).
-    /// Default 5, range [0, 50].
+    /// Half-width of the uniform initial noise \[°C\] (the paper's rand\[-5, 5\]).
+    /// Default 5, range \[0, 50\].
     pub t_noise: f32,
-    /// Diffusion radius a [cells]: each step every cell becomes the mean of
-    /// its (2a+1)² neighbourhood. 0 disables diffusion. Default 1, range [0, 64].
+    /// Diffusion radius a \[cells\]: each step every cell becomes the mean of
+    /// its (2a+1)² neighbourhood. 0 disables diffusion. Default 1, range \[0, 64\].
     pub a: u32,
-    /// T_gen [°C]: temperature a cell loses when it generates a bubble.
+    /// T_gen \[°C\]: temperature a cell loses when it generates a bubble.
     /// Default 3, range (0, 100].
     pub t_gen: f32,
-    /// Temperature at which a cell generates a bubble [°C]. Default 100
-    /// (the paper's value), range [1, 400].
+    /// Temperature at which a cell generates a bubble \[°C\]. Default 100
+    /// (the paper's value), range \[1, 400\].
     pub t_boil: f32,
-    /// Heat capacity of the floor per unit area [J m⁻² K⁻¹]: converts a
+    /// Heat capacity of the floor per unit area \[J m⁻² K⁻¹\]: converts a
     /// source's power into a heating rate. Default 12 000 (about 3 mm of
-    /// steel), range [1, 1e7].
+    /// steel), range \[1, 1e7\].
     pub areal_heat_capacity: f32,
-    /// Newtonian loss rate towards `t_initial` [s⁻¹] (heat carried off by the
-    /// water). 0 is the paper (no loss). Default 0.05, range [0, 100].
+    /// Newtonian loss rate towards `t_initial` \[s⁻¹\] (heat carried off by the
+    /// water). 0 is the paper (no loss). Default 0.05, range \[0, 100\].
     pub loss_rate: f32,
 }
 
 /// A heat source under the floor. Every floor cell whose centre lies inside
-/// the shape is heated at `power / (area × areal_heat_capacity)` [°C/s].
+/// the shape is heated at `power / (area × areal_heat_capacity)` \[°C/s\].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "shape", rename_all = "lowercase", deny_unknown_fields)]
 pub enum HeatSource {
     /// A round burner.
     Disk {
-        /// Centre (x, z) [m], inside the container.
+        /// Centre (x, z) \[m\], inside the container.
         center: [f32; 2],
-        /// Radius [m], range (0, 100].
+        /// Radius \[m\], range (0, 100].
         radius: f32,
-        /// Power [W], range [0, 1e7].
+        /// Power \[W\], range \[0, 1e7\].
         power: f32,
     },
     /// A rectangular heating element.
     Rect {
-        /// Lower corner (x, z) [m].
+        /// Lower corner (x, z) \[m\].
         min: [f32; 2],
-        /// Upper corner (x, z) [m], greater than `min` on both axes.
+        /// Upper corner (x, z) \[m\], greater than `min` on both axes.
         max: [f32; 2],
-        /// Power [W], range [0, 1e7].
+        /// Power \[W\], range \[0, 1e7\].
         power: f32,
     },
 }
@@ -130,29 +130,29 @@ pub enum HeatSource {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Bubbles {
-    /// Rise constant c1 [m⁻³ s⁻²]: dv_y/dt = c1 (h_c − y) r³. Default 1.4e6,
-    /// range [0, 1e12].
+    /// Rise constant c1 \[m⁻³ s⁻²\]: dv_y/dt = c1 (h_c − y) r³. Default 1.4e6,
+    /// range \[0, 1e12\].
     pub c1: f32,
-    /// Size constant c2 [m]: r = c2 (1 + y/h_c) ∛s, the radius of a one-quantum
+    /// Size constant c2 \[m\]: r = c2 (1 + y/h_c) ∛s, the radius of a one-quantum
     /// bubble on the floor. Default 6e-4, range (0, 0.1].
     pub c2: f32,
-    /// Size threshold s_detach [quanta]: an attached bubble whose size exceeds
-    /// it becomes free. Default 24, range [0, 1e6].
+    /// Size threshold s_detach \[quanta\]: an attached bubble whose size exceeds
+    /// it becomes free. Default 24, range \[0, 1e6\].
     pub s_detach: u32,
     /// Most live bubbles (the paper used 2,000). Generation beyond it is
-    /// skipped and counted. Default 4000, range [1, 2e7].
+    /// skipped and counted. Default 4000, range \[1, 2e7\].
     pub cap: u32,
-    /// Merge kick k_merge [s⁻¹]: the merged bubble gets
+    /// Merge kick k_merge \[s⁻¹\]: the merged bubble gets
     /// k_merge × (offset towards the smaller bubble) of extra velocity.
-    /// Default 4, range [0, 1e4].
+    /// Default 4, range \[0, 1e4\].
     pub k_merge: f32,
-    /// Decay rate λ of the horizontal velocity [s⁻¹]: v_xz ← v_xz e^(−λ dt).
-    /// Default 6, range [0, 1e4].
+    /// Decay rate λ of the horizontal velocity \[s⁻¹\]: v_xz ← v_xz e^(−λ dt).
+    /// Default 6, range \[0, 1e4\].
     pub lambda: f32,
-    /// Terminal rise speed [m/s]: a cap on a free bubble's v_y. Bubbles of
+    /// Terminal rise speed \[m/s\]: a cap on a free bubble's v_y. Bubbles of
     /// 2 to 20 mm rise through water at 0.2 to 0.35 m/s whatever their size,
     /// while the paper's law (no drag) lets a large bubble reach metres per
-    /// second. 0 means no cap (the paper). Default 0.35, range [0, 100].
+    /// second. 0 means no cap (the paper). Default 0.35, range \[0, 100\].
     pub v_max: f32,
 }
 
@@ -160,26 +160,26 @@ pub struct Bubbles {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Waves {
-    /// Height constant k_h [m]: h = k_h ∛(s/τ) with τ in seconds.
-    /// Default 6e-5, range [0, 1].
+    /// Height constant k_h \[m\]: h = k_h ∛(s/τ) with τ in seconds.
+    /// Default 6e-5, range \[0, 1\].
     pub k_h: f32,
-    /// Width constant k_w [m]: w = k_w ∛(s/τ). Default 2.2e-3, range (0, 10].
+    /// Width constant k_w \[m\]: w = k_w ∛(s/τ). Default 2.2e-3, range (0, 10].
     pub k_w: f32,
-    /// Ring speed c_w [m/s]: R = c_w τ. Default 0.22, range (0, 100].
+    /// Ring speed c_w \[m/s\]: R = c_w τ. Default 0.22, range (0, 100].
     pub c_w: f32,
-    /// Age of a wave at birth τ₀ [s], so that ∛(s/τ) is finite.
+    /// Age of a wave at birth τ₀ \[s\], so that ∛(s/τ) is finite.
     /// Default 0.02, range (0, 10].
     pub tau_0: f32,
-    /// A wave retires when its height falls below h_min [m].
+    /// A wave retires when its height falls below h_min \[m\].
     /// Default 1.3e-4 (a ring of a typical 14-quantum pop then lives about
-    /// a second and crosses the pot once), range [0, 1].
+    /// a second and crosses the pot once), range \[0, 1\].
     pub h_min: f32,
     /// Wall reflection order: 0 none, 1 the paper's ghost cells (images across
     /// each wall and corner), n: images up to n container widths away.
-    /// Default 1, range [0, 8].
+    /// Default 1, range \[0, 8\].
     pub reflection_order: u32,
     /// Most live waves. Pops beyond it make no wave and are counted.
-    /// Default 4000, range [0, 1e6].
+    /// Default 4000, range \[0, 1e6\].
     pub cap: u32,
 }
 
@@ -187,18 +187,18 @@ pub struct Waves {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Surface {
-    /// Control nodes along x. Default 80, range [4, 4096].
+    /// Control nodes along x. Default 80, range \[4, 4096\].
     pub nx: u32,
-    /// Control nodes along z. Default 80, range [4, 4096].
+    /// Control nodes along z. Default 80, range \[4, 4096\].
     pub nz: u32,
     /// B-spline samples per control span (the paper's 5: 80 → 400).
-    /// 1 copies the grid. Default 5, range [1, 16].
+    /// 1 copies the grid. Default 5, range \[1, 16\].
     pub upsample: u32,
-    /// Threshold depth th [m]: a free bubble shallower than this raises the
-    /// surface above it. Default 0.012, range [0, 100].
+    /// Threshold depth th \[m\]: a free bubble shallower than this raises the
+    /// surface above it. Default 0.012, range \[0, 100\].
     pub th: f32,
     /// Height of a bubble's bump at the surface, as a multiple of its radius.
-    /// Default 0.6, range [0, 10].
+    /// Default 0.6, range \[0, 10\].
     pub bump_height: f32,
     /// Radius of a bubble's bump, as a multiple of its radius.
     /// Default 2.5, range (0, 50].
@@ -263,7 +263,15 @@ impl Default for Bubbles {
 
 impl Default for Waves {
     fn default() -> Self {
-        Waves { k_h: 6e-5, k_w: 2.2e-3, c_w: 0.22, tau_0: 0.02, h_min: 1.3e-4, reflection_order: 1, cap: 4000 }
+        Waves {
+            k_h: 6e-5,
+            k_w: 2.2e-3,
+            c_w: 0.22,
+            tau_0: 0.02,
+            h_min: 1.3e-4,
+            reflection_order: 1,
+            cap: 4000,
+        }
     }
 }
 
@@ -412,7 +420,7 @@ impl Scene {
         v.finish()
     }
 
-    /// Heating rate [°C/s] of each heat source: power / (area × C_a).
+    /// Heating rate \[°C/s\] of each heat source: power / (area × C_a).
     pub fn heating_rates(&self) -> Vec<f32> {
         self.heat_sources
             .iter()
@@ -430,7 +438,7 @@ impl Scene {
 }
 
 impl HeatSource {
-    /// Whether the point (x, z) [m] lies inside the source.
+    /// Whether the point (x, z) \[m\] lies inside the source.
     pub fn contains(&self, x: f32, z: f32) -> bool {
         match self {
             HeatSource::Disk { center, radius, .. } => {
@@ -441,14 +449,14 @@ impl HeatSource {
         }
     }
 
-    /// The source's power [W].
+    /// The source's power \[W\].
     pub fn power(&self) -> f32 {
         match self {
             HeatSource::Disk { power, .. } | HeatSource::Rect { power, .. } => *power,
         }
     }
 
-    /// Sets the source's power [W] (the viewer's heat slider).
+    /// Sets the source's power \[W\] (the viewer's heat slider).
     pub fn set_power(&mut self, watts: f32) {
         match self {
             HeatSource::Disk { power, .. } | HeatSource::Rect { power, .. } => *power = watts,

@@ -168,7 +168,7 @@ impl Simulation {
         Ok(())
     }
 
-    /// Simulated time [s].
+    /// Simulated time \[s\].
     pub fn time(&self) -> f64 {
         self.time
     }
@@ -194,7 +194,7 @@ impl Simulation {
         }
     }
 
-    /// Heating rate [°C/s] of every floor cell, in the floor's layout.
+    /// Heating rate \[°C/s\] of every floor cell, in the floor's layout.
     pub fn heating_rates(&self) -> &[f32] {
         self.floor.heating_rates()
     }
@@ -234,7 +234,7 @@ impl Simulation {
         }
     }
 
-    /// Drops a pebble at (x, z) [m]: launches a wave as a popping bubble of
+    /// Drops a pebble at (x, z) \[m\]: launches a wave as a popping bubble of
     /// `size` quanta would. Returns false (and launches nothing) outside the
     /// container, for size 0, or when the wave cap is reached.
     pub fn drop_pebble(&mut self, x: f32, z: f32, size: u32) -> bool {
@@ -245,7 +245,7 @@ impl Simulation {
         self.launch_wave(x, z, size)
     }
 
-    /// Adds a free bubble of `size` quanta at `p` [m] (for scripted shots
+    /// Adds a free bubble of `size` quanta at `p` \[m\] (for scripted shots
     /// and benchmarks). Its vapour counts as injected. Returns false outside
     /// the water, for size 0, or at the bubble cap.
     pub fn add_bubble(&mut self, p: [f32; 3], size: u32) -> bool {

@@ -38,7 +38,7 @@ impl Phase {
 /// What happened in the last step.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct StepStats {
-    /// Simulated time at the end of the step [s].
+    /// Simulated time at the end of the step \[s\].
     pub time: f64,
     /// Attached bubbles alive.
     pub bubbles_attached: usize,
@@ -58,17 +58,17 @@ pub struct StepStats {
     pub detached: usize,
     /// Bubbles popped this step.
     pub popped: usize,
-    /// Floor temperature (min, mean, max) [°C].
+    /// Floor temperature (min, mean, max) \[°C\].
     pub floor_t: (f32, f32, f32),
-    /// Coarse surface displacement (min, max) [m].
+    /// Coarse surface displacement (min, max) \[m\].
     pub surface: (f32, f32),
-    /// Wall time of each phase [s] (zero where no clock is available, as in
+    /// Wall time of each phase \[s\] (zero where no clock is available, as in
     /// WebAssembly; time the whole step from the host there).
     pub phase_seconds: [f64; 6],
 }
 
 impl StepStats {
-    /// Total wall time of the step [s].
+    /// Total wall time of the step \[s\].
     pub fn step_seconds(&self) -> f64 {
         self.phase_seconds.iter().sum()
     }

@@ -2,9 +2,9 @@
 //!
 //! Layout of every surface field: value of node `(ix, iz)` at `iz * nx + ix`
 //! (x fastest); node `(ix, iz)` sits at `((ix + ½) dx, (iz + ½) dz)` in
-//! container coordinates [m], so an `nx × nz` grid with `dx = W / nx`,
+//! container coordinates \[m\], so an `nx × nz` grid with `dx = W / nx`,
 //! `dz = L / nz` covers the container's `[0, W] × [0, L]`. Values are
-//! displacements [m] above the still surface `y = h_c`.
+//! displacements \[m\] above the still surface `y = h_c`.
 //!
 //! The wave effect is [`crate::waves::accumulate`]; this file holds the grid
 //! type and the bubble effect.
@@ -22,9 +22,9 @@ pub struct Grid {
     pub nx: usize,
     /// Nodes along z.
     pub nz: usize,
-    /// Spacing along x [m].
+    /// Spacing along x \[m\].
     pub dx: f32,
-    /// Spacing along z [m].
+    /// Spacing along z \[m\].
     pub dz: f32,
 }
 
@@ -44,20 +44,20 @@ impl Grid {
         self.len() == 0
     }
 
-    /// x [m] of node column `ix`.
+    /// x \[m\] of node column `ix`.
     #[inline]
     pub fn node_x(&self, ix: usize) -> f32 {
         node_coord(ix, self.dx)
     }
 
-    /// z [m] of node row `iz`.
+    /// z \[m\] of node row `iz`.
     #[inline]
     pub fn node_z(&self, iz: usize) -> f32 {
         node_coord(iz, self.dz)
     }
 }
 
-/// Coordinate [m] of cell-centred node `i` at spacing `spacing` [m]:
+/// Coordinate \[m\] of cell-centred node `i` at spacing `spacing` \[m\]:
 /// `(i + ½) spacing`. Every loop over nodes uses this one expression, so
 /// fast and reference paths see the same bits. (The index goes through
 /// `i32`, exact for any grid the scene allows, because `i32 → f32`
@@ -111,8 +111,8 @@ pub(crate) fn at_least_floor_plus_one(v: f32) -> usize {
     (v.max(0.0) as usize).saturating_add(1)
 }
 
-/// One bubble's bump, ready to evaluate: amplitude A [m] at the centre,
-/// centre (x, z) [m], squared radius ρ² [m²] and 1 / ρ² [m⁻²].
+/// One bubble's bump, ready to evaluate: amplitude A \[m\] at the centre,
+/// centre (x, z) \[m\], squared radius ρ² \[m²\] and 1 / ρ² \[m⁻²\].
 #[derive(Clone, Copy, Debug)]
 struct Bump {
     a: f32,
@@ -147,7 +147,7 @@ fn bump(b: &BubblesView<'_>, k: usize, h_c: f32, p: &Surface) -> Option<Bump> {
     Some(Bump { a, x: b.x[k], z: b.z[k], rho, rho2, inv_rho2: 1.0 / rho2 })
 }
 
-/// Height [m] that bump `e` adds at squared horizontal distance `d2` [m²]
+/// Height \[m\] that bump `e` adds at squared horizontal distance `d2` \[m²\]
 /// from its centre, or `None` outside its disk. The one per-node formula of
 /// the bubble effect.
 #[inline(always)]
@@ -163,7 +163,7 @@ fn bump_at(e: &Bump, d2: f32) -> Option<f32> {
 /// Adds the bubble effect EB (paper §4.2) of every free bubble shallower than
 /// `p.th` to `out` (a `grid`-shaped height field, metres above h_c).
 ///
-/// A free bubble of radius r [m] at (x, y, z) [m], at depth `h_c − y < th`,
+/// A free bubble of radius r \[m\] at (x, y, z) \[m\], at depth `h_c − y < th`,
 /// raises every node at horizontal distance d < ρ = `bump_radius` r by
 /// `A (1 − (d/ρ)²)²`, with amplitude
 /// `A = bump_height r (y − (h_c − th)) / th` clamped to `[0, bump_height r]`:

@@ -4,7 +4,7 @@
 //!
 //! Grid layout, stated once for all grids: value `(ix, iz)` is at index
 //! `iz * nx + ix` (x fastest), and cell or node `(ix, iz)` is centred at
-//! `((ix + ½) dx, (iz + ½) dz)` in container coordinates [m], so a grid of
+//! `((ix + ½) dx, (iz + ½) dz)` in container coordinates \[m\], so a grid of
 //! `nx × nz` covers `[0, nx dx] × [0, nz dz]` = the container's floor.
 
 /// Phase of an attached bubble: it sits on the floor at y = 0.
@@ -19,11 +19,11 @@ pub struct FloorView<'a> {
     pub nx: usize,
     /// Cells along z.
     pub nz: usize,
-    /// Cell size along x [m].
+    /// Cell size along x \[m\].
     pub dx: f32,
-    /// Cell size along z [m].
+    /// Cell size along z \[m\].
     pub dz: f32,
-    /// Temperature [°C] of cell `(ix, iz)` at `iz * nx + ix`.
+    /// Temperature \[°C\] of cell `(ix, iz)` at `iz * nx + ix`.
     pub temperature: &'a [f32],
 }
 
@@ -34,25 +34,25 @@ pub struct FloorView<'a> {
 /// parts).
 #[derive(Clone, Copy, Debug)]
 pub struct BubblesView<'a> {
-    /// Centre x [m].
+    /// Centre x \[m\].
     pub x: &'a [f32],
-    /// Centre y [m] (0 on the floor for attached bubbles).
+    /// Centre y \[m\] (0 on the floor for attached bubbles).
     pub y: &'a [f32],
-    /// Centre z [m].
+    /// Centre z \[m\].
     pub z: &'a [f32],
-    /// Velocity x [m/s].
+    /// Velocity x \[m/s\].
     pub vx: &'a [f32],
-    /// Velocity y [m/s].
+    /// Velocity y \[m/s\].
     pub vy: &'a [f32],
-    /// Velocity z [m/s].
+    /// Velocity z \[m/s\].
     pub vz: &'a [f32],
-    /// Radius r = c2 (1 + y/h_c) ∛s [m].
+    /// Radius r = c2 (1 + y/h_c) ∛s \[m\].
     pub radius: &'a [f32],
-    /// Size s [nucleation quanta].
+    /// Size s \[nucleation quanta\].
     pub size: &'a [u32],
-    /// Temperature [°C]: the floor's at birth, size-weighted over merges.
+    /// Temperature \[°C\]: the floor's at birth, size-weighted over merges.
     pub temp: &'a [f32],
-    /// Age [s] since generation (the oldest part's, after merges).
+    /// Age \[s\] since generation (the oldest part's, after merges).
     pub age: &'a [f32],
     /// [`ATTACHED`] or [`FREE`].
     pub phase: &'a [u8],
@@ -75,19 +75,19 @@ impl BubblesView<'_> {
 /// The live ring-wave particles as parallel columns.
 #[derive(Clone, Copy, Debug)]
 pub struct WavesView<'a> {
-    /// Centre x [m].
+    /// Centre x \[m\].
     pub x: &'a [f32],
-    /// Centre z [m].
+    /// Centre z \[m\].
     pub z: &'a [f32],
-    /// Size s [quanta] of the bubble (or pebble) that launched it.
+    /// Size s \[quanta\] of the bubble (or pebble) that launched it.
     pub size: &'a [u32],
-    /// Age τ [s] (starts at τ₀).
+    /// Age τ \[s\] (starts at τ₀).
     pub tau: &'a [f32],
-    /// Height h = k_h ∛(s/τ) [m].
+    /// Height h = k_h ∛(s/τ) \[m\].
     pub height: &'a [f32],
-    /// Half-width w = k_w ∛(s/τ) [m] of the ring (crest and trough).
+    /// Half-width w = k_w ∛(s/τ) \[m\] of the ring (crest and trough).
     pub width: &'a [f32],
-    /// Ring radius R = c_w τ [m].
+    /// Ring radius R = c_w τ \[m\].
     pub radius: &'a [f32],
 }
 
@@ -111,11 +111,11 @@ pub struct SurfaceView<'a> {
     pub nx: usize,
     /// Nodes along z.
     pub nz: usize,
-    /// Node spacing along x [m].
+    /// Node spacing along x \[m\].
     pub dx: f32,
-    /// Node spacing along z [m].
+    /// Node spacing along z \[m\].
     pub dz: f32,
-    /// Displacement [m] of node `(ix, iz)` above the still surface y = h_c,
+    /// Displacement \[m\] of node `(ix, iz)` above the still surface y = h_c,
     /// at `iz * nx + ix`.
     pub heights: &'a [f32],
     /// Unit normals, 3 floats (x, y, z) per node in the same order; present

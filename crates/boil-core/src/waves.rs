@@ -1,9 +1,9 @@
 //! Ring-wave particles (paper §4.1).
 //!
-//! A popping bubble of size s [quanta] launches a wave centred on its
-//! (x, z) [m]. At age τ [s] (born at τ₀ > 0 so that ∛(s/τ) is finite) it is
-//! a ring of radius `R = c_w τ` [m], height `h = k_h ∛(s/τ)` [m] and
-//! half-width `w = k_w ∛(s/τ)` [m]. At distance d [m] from its centre it
+//! A popping bubble of size s \[quanta\] launches a wave centred on its
+//! (x, z) \[m\]. At age τ \[s\] (born at τ₀ > 0 so that ∛(s/τ) is finite) it is
+//! a ring of radius `R = c_w τ` \[m\], height `h = k_h ∛(s/τ)` \[m\] and
+//! half-width `w = k_w ∛(s/τ)` \[m\]. At distance d \[m\] from its centre it
 //! displaces the surface by `h sin(π (d − R) / w)` for `|d − R| < w` and
 //! nothing elsewhere: a trough inside the ring radius, a crest outside.
 //! Walls reflect it by the method of images ([`crate::reflect`]).
@@ -32,24 +32,24 @@ pub enum WaveMethod {
 /// and kept up to date by [`Waves::spawn`] and [`Waves::advance`].
 #[derive(Clone, Debug, Default)]
 pub struct Waves {
-    /// Centre x [m].
+    /// Centre x \[m\].
     pub x: Vec<f32>,
-    /// Centre z [m].
+    /// Centre z \[m\].
     pub z: Vec<f32>,
-    /// Size [quanta].
+    /// Size \[quanta\].
     pub size: Vec<u32>,
-    /// Age τ [s].
+    /// Age τ \[s\].
     pub tau: Vec<f32>,
-    /// Height h [m].
+    /// Height h \[m\].
     pub height: Vec<f32>,
-    /// Half-width w [m].
+    /// Half-width w \[m\].
     pub width: Vec<f32>,
-    /// Ring radius R [m].
+    /// Ring radius R \[m\].
     pub radius: Vec<f32>,
 }
 
-/// Height h [m], half-width w [m] and ring radius R [m] of a wave of `size`
-/// quanta at age `tau` [s].
+/// Height h \[m\], half-width w \[m\] and ring radius R \[m\] of a wave of `size`
+/// quanta at age `tau` \[s\].
 ///
 /// PAPER: §4.1 "Height and width ... are proportional to ∛(size/time)";
 /// the radius "is a function of time", here the constant-speed ring
@@ -71,7 +71,7 @@ impl Waves {
         self.x.is_empty()
     }
 
-    /// Launches a wave of `size` quanta at (x, z) [m], age τ₀. Caps are the
+    /// Launches a wave of `size` quanta at (x, z) \[m\], age τ₀. Caps are the
     /// caller's business: this always pushes.
     pub fn spawn(&mut self, x: f32, z: f32, size: u32, p: &WaveParams) {
         let tau = p.tau_0;
@@ -85,7 +85,7 @@ impl Waves {
         self.radius.push(r);
     }
 
-    /// Ages every wave by `dt` [s], updates its height, width and radius, and
+    /// Ages every wave by `dt` \[s\], updates its height, width and radius, and
     /// retires those that have faded (`h < h_min`) or whose ring has left
     /// the container together with all its images of order
     /// `p.reflection_order` (`R − w` beyond the farthest image-to-container
@@ -134,8 +134,8 @@ impl Waves {
     }
 }
 
-/// One wave, ready to evaluate: height h [m], half-width w [m], 1/w
-/// [m⁻¹] and ring radius R [m].
+/// One wave, ready to evaluate: height h \[m\], half-width w \[m\], 1/w
+/// \[m⁻¹\] and ring radius R \[m\].
 #[derive(Clone, Copy, Debug)]
 struct Ring {
     h: f32,
@@ -144,8 +144,8 @@ struct Ring {
     r: f32,
 }
 
-/// `o` plus the ring's displacement at a node `ddx` [m] along x from the
-/// (image) centre, given the squared z offset `ddz2` [m²]: the one per-node
+/// `o` plus the ring's displacement at a node `ddx` \[m\] along x from the
+/// (image) centre, given the squared z offset `ddz2` \[m²\]: the one per-node
 /// formula of both methods, so they agree bit for bit. A node outside the
 /// ring is left exactly as it was (no `+ 0.0`, which would turn −0 into +0).
 ///
@@ -168,7 +168,7 @@ fn ring_add(o: f32, ddx: f32, ddz2: f32, ring: &Ring) -> f32 {
 }
 
 /// Adds every wave's ring profile, with wall images up to `order`, to `out`
-/// (a `grid`-shaped field [m], see [`crate::surface`] for the layout).
+/// (a `grid`-shaped field \[m\], see [`crate::surface`] for the layout).
 ///
 /// Images are those of [`crate::reflect::images`]; every node sums its
 /// terms in wave order, then image order, with either `method`, on any

@@ -15,7 +15,9 @@ fn unknown_keys_are_named() {
     assert!(e.contains("temperature"), "{e}");
     let e = err("colour = \"blue\"\n");
     assert!(e.contains("colour"), "{e}");
-    let e = err("[[heat_sources]]\nshape = \"disk\"\ncenter = [0.1, 0.1]\nradius = 0.05\npower = 100\nglow = 1\n");
+    let e = err(
+        "[[heat_sources]]\nshape = \"disk\"\ncenter = [0.1, 0.1]\nradius = 0.05\npower = 100\nglow = 1\n",
+    );
     assert!(e.contains("glow"), "{e}");
 }
 
@@ -39,7 +41,10 @@ fn nan_negative_and_absurd_values_name_their_key_and_range() {
     ] {
         let e = err(toml);
         assert!(e.contains(key), "message for {key} does not name it: {e}");
-        assert!((e.contains('[') || e.contains('(')) && e.contains(']'), "message for {key} gives no range: {e}");
+        assert!(
+            (e.contains('[') || e.contains('(')) && e.contains(']'),
+            "message for {key} gives no range: {e}"
+        );
     }
 }
 

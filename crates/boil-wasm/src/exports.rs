@@ -183,7 +183,7 @@ pub unsafe extern "C" fn boil_sim_set_methods(
     sim(h).set_methods(upsample != 0, normals != 0, naive_merge != 0, naive_waves != 0);
 }
 
-/// Drops a pebble at (x, z) [m] of `size` quanta; returns 1 if a wave was
+/// Drops a pebble at (x, z) \[m\] of `size` quanta; returns 1 if a wave was
 /// launched.
 ///
 /// # Safety
@@ -239,7 +239,7 @@ pub unsafe extern "C" fn boil_sim_surface_texels(h: *mut WasmSim) -> *const f32 
     sim(h).surface_texels().as_ptr()
 }
 
-/// The fine surface's heights [m], fine.nx × fine.nz f32.
+/// The fine surface's heights \[m\], fine.nx × fine.nz f32.
 ///
 /// # Safety
 /// `h` must be a live handle.
@@ -257,7 +257,7 @@ pub unsafe extern "C" fn boil_sim_fine_normals(h: *mut WasmSim) -> *const f32 {
     sim(h).sim().fine_surface().normals.map_or(core::ptr::null(), |n| n.as_ptr())
 }
 
-/// The coarse surface's heights [m], coarse.nx × coarse.nz f32.
+/// The coarse surface's heights \[m\], coarse.nx × coarse.nz f32.
 ///
 /// # Safety
 /// `h` must be a live handle.
@@ -266,7 +266,7 @@ pub unsafe extern "C" fn boil_sim_coarse_heights(h: *mut WasmSim) -> *const f32 
     sim(h).sim().surface().heights.as_ptr()
 }
 
-/// The floor temperatures [°C], floor.nx × floor.nz f32.
+/// The floor temperatures \[°C\], floor.nx × floor.nz f32.
 ///
 /// # Safety
 /// `h` must be a live handle.

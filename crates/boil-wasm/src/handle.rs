@@ -42,25 +42,25 @@ pub const STATS_NAMES: [&str; STATS_LEN] = [
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(u32)]
 pub enum BubbleColumn {
-    /// Centre x [m].
+    /// Centre x \[m\].
     X = 0,
-    /// Centre y [m].
+    /// Centre y \[m\].
     Y = 1,
-    /// Centre z [m].
+    /// Centre z \[m\].
     Z = 2,
-    /// Velocity x [m/s].
+    /// Velocity x \[m/s\].
     Vx = 3,
-    /// Velocity y [m/s].
+    /// Velocity y \[m/s\].
     Vy = 4,
-    /// Velocity z [m/s].
+    /// Velocity z \[m/s\].
     Vz = 5,
-    /// Radius [m].
+    /// Radius \[m\].
     Radius = 6,
-    /// Size [quanta], u32.
+    /// Size \[quanta\], u32.
     Size = 7,
-    /// Temperature [°C].
+    /// Temperature \[°C\].
     Temp = 8,
-    /// Age [s].
+    /// Age \[s\].
     Age = 9,
     /// Phase, u8: 0 attached, 1 free.
     Phase = 10,
@@ -95,7 +95,7 @@ impl BubbleColumn {
 pub struct WasmSim {
     sim: Simulation,
     /// The fine surface packed for one RGBA32F texture: texel `iz * nx + ix`
-    /// holds (height [m], normal x, normal y, normal z).
+    /// holds (height \[m\], normal x, normal y, normal z).
     texels: Vec<f32>,
     /// Steps taken when `texels` was last packed (`u64::MAX`: never).
     texels_at: u64,

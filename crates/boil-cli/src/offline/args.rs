@@ -71,7 +71,7 @@ pub struct ExportArgs {
 pub struct PlotArgs {
     #[command(flatten)]
     pub sim: SimArgs,
-    /// Times [s] of the floor temperature maps, comma-separated (default:
+    /// Times \[s\] of the floor temperature maps, comma-separated (default:
     /// a quarter, half and the end of the run).
     #[arg(long, value_delimiter = ',')]
     pub floor_at: Vec<f64>,

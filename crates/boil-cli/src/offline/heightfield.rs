@@ -19,13 +19,13 @@ use super::snapshot::Snapshot;
 pub struct HeightImage {
     /// The PNG file's bytes.
     pub png: Vec<u8>,
-    /// Displacement [m] of pixel value 0.
+    /// Displacement \[m\] of pixel value 0.
     pub base: f32,
-    /// Displacement span [m] of values 0..=65535.
+    /// Displacement span \[m\] of values 0..=65535.
     pub range: f32,
 }
 
-/// Smallest height span [m] encoded, so that still water still gets a
+/// Smallest height span \[m\] encoded, so that still water still gets a
 /// well-formed unit box (and 16 bits of a 1 µm span for it).
 const MIN_RANGE: f32 = 1e-6;
 

@@ -16,7 +16,7 @@ use std::path::Path;
 
 /// The file that marks a folder as plots.
 pub const MANIFEST: &str = "plots.json";
-/// Chart size [px].
+/// Chart size \[px\].
 const SIZE: (u32, u32) = (960, 600);
 /// Where a sans-serif font is looked for when `BOIL_FONT` is not set.
 const FONT_PATHS: &[&str] = &[

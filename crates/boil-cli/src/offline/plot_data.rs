@@ -17,7 +17,7 @@ pub const HEIGHT_BINS: usize = 20;
 /// One row of the time series.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Sample {
-    /// Simulated time [s].
+    /// Simulated time \[s\].
     pub time: f64,
     /// Attached bubbles.
     pub attached: usize,
@@ -31,10 +31,10 @@ pub struct Sample {
     pub popped: u64,
 }
 
-/// A floor temperature map [°C], `iz * nx + ix`.
+/// A floor temperature map \[°C\], `iz * nx + ix`.
 #[derive(Clone, Debug)]
 pub struct FloorMap {
-    /// Simulated time [s].
+    /// Simulated time \[s\].
     pub time: f64,
     /// Cells along x.
     pub nx: usize,
@@ -49,15 +49,15 @@ pub struct FloorMap {
 pub struct RunData {
     /// Time series at the frame times.
     pub samples: Vec<Sample>,
-    /// Radii [m] of bubbles as they left the floor.
+    /// Radii \[m\] of bubbles as they left the floor.
     pub departure_radii: Vec<f32>,
-    /// Radii [m] of bubbles as they reached the surface.
+    /// Radii \[m\] of bubbles as they reached the surface.
     pub surface_radii: Vec<f32>,
-    /// Per height bin: sum of v_y [m/s] and count, over free bubbles and steps.
+    /// Per height bin: sum of v_y \[m/s\] and count, over free bubbles and steps.
     pub rise: Vec<(f64, u64)>,
     /// Floor maps at the requested times.
     pub floors: Vec<FloorMap>,
-    /// Still water depth [m].
+    /// Still water depth \[m\].
     pub depth: f32,
 }
 

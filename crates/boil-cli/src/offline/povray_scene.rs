@@ -32,7 +32,7 @@ pub fn scene_include(scene: &Scene, quality: Quality) -> String {
     s
 }
 
-/// The heat sources' footprint as one object spanning y ∈ [−1, 1].
+/// The heat sources' footprint as one object spanning y ∈ \[−1, 1\].
 fn heat_region(sources: &[HeatSource]) -> String {
     let parts: Vec<String> = sources
         .iter()

@@ -69,13 +69,13 @@ impl FromStr for Quality {
 /// A frame size in pixels, parsed from `WxH`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FrameSize {
-    /// Width [px].
+    /// Width \[px\].
     pub width: u32,
-    /// Height [px].
+    /// Height \[px\].
     pub height: u32,
 }
 
-/// Largest width or height accepted [px] (8K).
+/// Largest width or height accepted \[px\] (8K).
 const MAX_SIDE: u32 = 7680;
 
 impl FromStr for FrameSize {

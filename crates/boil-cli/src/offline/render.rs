@@ -20,7 +20,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{mpsc, Mutex};
 use std::time::Instant;
 
-/// Where the time of a render went [s].
+/// Where the time of a render went \[s\].
 #[derive(Clone, Debug, Default)]
 pub struct Timings {
     /// Stepping the simulation.

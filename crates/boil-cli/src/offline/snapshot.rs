@@ -9,11 +9,11 @@ use boil_core::Simulation;
 /// One bubble as frame writers see it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BubbleRec {
-    /// Centre [m], container coordinates (y up, floor y = 0).
+    /// Centre \[m\], container coordinates (y up, floor y = 0).
     pub p: [f32; 3],
-    /// Radius [m].
+    /// Radius \[m\].
     pub radius: f32,
-    /// Size [quanta].
+    /// Size \[quanta\].
     pub size: u32,
     /// `boil_core::ATTACHED` or `boil_core::FREE`.
     pub phase: u8,
@@ -26,19 +26,19 @@ pub struct BubbleRec {
 pub struct Snapshot {
     /// Frame number, from 0.
     pub index: usize,
-    /// Simulated time [s].
+    /// Simulated time \[s\].
     pub time: f64,
-    /// Container extent along x and z, and still water depth h_c [m].
+    /// Container extent along x and z, and still water depth h_c \[m\].
     pub width: f32,
-    /// Container extent along z [m].
+    /// Container extent along z \[m\].
     pub length: f32,
-    /// Still water depth h_c [m].
+    /// Still water depth h_c \[m\].
     pub depth: f32,
     /// Fine surface nodes along x.
     pub nx: usize,
     /// Fine surface nodes along z.
     pub nz: usize,
-    /// Fine surface displacements [m] above y = h_c, `iz * nx + ix`, node
+    /// Fine surface displacements \[m\] above y = h_c, `iz * nx + ix`, node
     /// `(ix, iz)` at `((ix + ½) W / nx, (iz + ½) L / nz)`.
     pub heights: Vec<f32>,
     /// Unit normals, 3 floats per node in the same order.
@@ -80,17 +80,17 @@ impl Snapshot {
         }
     }
 
-    /// Node spacing along x [m].
+    /// Node spacing along x \[m\].
     pub fn dx(&self) -> f32 {
         self.width / self.nx as f32
     }
 
-    /// Node spacing along z [m].
+    /// Node spacing along z \[m\].
     pub fn dz(&self) -> f32 {
         self.length / self.nz as f32
     }
 
-    /// Lowest and highest displacement [m]; (0, 0) for an empty grid.
+    /// Lowest and highest displacement \[m\]; (0, 0) for an empty grid.
     pub fn height_range(&self) -> (f32, f32) {
         let lo = self.heights.iter().copied().fold(f32::INFINITY, f32::min);
         let hi = self.heights.iter().copied().fold(f32::NEG_INFINITY, f32::max);
