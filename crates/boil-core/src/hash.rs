@@ -37,13 +37,28 @@ pub struct SpatialHash {
     y: Vec<f32>,
     z: Vec<f32>,
     r: Vec<f32>,
+    /// Cube coordinates of each slot.
+    slot_cube: Vec<[u16; 3]>,
     /// Bit k set where the slot's point lies in the upper half of its cube
     /// along axis k (x, y, z).
     frac_high: Vec<u8>,
+    scratch_cube: Vec<[u16; 3]>,
+    scratch_high: Vec<u8>,
+}
+
+/// Slots per parallel task of the gathers into slot order.
+const GATHER_CHUNK: usize = 16_384;
+
+/// Reorders `v` (indexed by point) into slot order, through `scratch`.
+fn permute<T: Copy>(v: &mut Vec<T>, order: &[u32], scratch: &mut Vec<T>) {
+    scratch.clear();
+    scratch.extend(order.iter().map(|&i| v[i as usize]));
+    std::mem::swap(v, scratch);
 }
 
 /// Smallest cube fraction: cubes are never smaller than this share of the
-/// largest extent, which bounds the table for degenerate radii.
+/// largest extent, which bounds the table for degenerate radii and keeps
+/// every cube coordinate within a u16.
 pub const MIN_CUBE_FRACTION: f32 = 1.0 / 4096.0;
 
 impl SpatialHash {
@@ -90,10 +105,17 @@ impl SpatialHash {
         self.start.clear();
         self.start.resize(cubes + 1, 0);
         self.cube.clear();
+        self.slot_cube.clear();
+        self.frac_high.clear();
+        // The cubes and half-cube bits, by point for now (moved to slot order
+        // below); `slot_cube` and `frac_high` serve as scratch.
         for i in 0..n {
-            let c = self.linear(self.cube_of(x[i], y[i], z[i]));
-            self.cube.push(c as u32);
-            self.start[c] += 1;
+            let (c, high) = self.cube_of(x[i], y[i], z[i]);
+            let lin = self.linear(c);
+            self.cube.push(lin as u32);
+            self.slot_cube.push([c[0] as u16, c[1] as u16, c[2] as u16]);
+            self.frac_high.push(high);
+            self.start[lin] += 1;
         }
         let mut sum = 0u32;
         for s in self.start.iter_mut() {
@@ -107,32 +129,36 @@ impl SpatialHash {
             self.start[c] -= 1;
             self.order[self.start[c] as usize] = i as u32;
         }
-        self.x.clear();
-        self.y.clear();
-        self.z.clear();
-        self.r.clear();
-        self.frac_high.clear();
-        for s in 0..n {
-            let i = self.order[s] as usize;
-            let (px, py, pz) = (x[i], y[i], z[i]);
-            let c = self.cube_of(px, py, pz);
-            let high = |v: f32, ci: usize| ((v * self.inv_cell - ci as f32) >= 0.5) as u8;
-            self.frac_high.push(high(px, c[0]) | high(py, c[1]) << 1 | high(pz, c[2]) << 2);
-            self.x.push(px);
-            self.y.push(py);
-            self.z.push(pz);
-            self.r.push(r[i]);
+        let order = &self.order;
+        for (dst, src) in [(&mut self.x, x), (&mut self.y, y), (&mut self.z, z), (&mut self.r, r)] {
+            dst.clear();
+            dst.resize(n, 0.0);
+            // Random reads: in parallel, so both cores wait on memory at once.
+            crate::par::for_chunks_mut(dst, GATHER_CHUNK, |c, out| {
+                for (k, o) in out.iter_mut().enumerate() {
+                    *o = src[order[c * GATHER_CHUNK + k] as usize];
+                }
+            });
         }
+        permute(&mut self.slot_cube, &self.order, &mut self.scratch_cube);
+        permute(&mut self.frac_high, &self.order, &mut self.scratch_high);
     }
 
-    /// Cube of a point, clamped to the grid. Coordinates are container
-    /// coordinates, never negative, so truncation is the floor (and needs no
-    /// library call).
+    /// Cube of a point, clamped to the grid, and its half-cube bits (bit k
+    /// set in the upper half along axis k). Coordinates are container
+    /// coordinates, never negative, so truncation is the floor.
     #[inline]
-    fn cube_of(&self, x: f32, y: f32, z: f32) -> [usize; 3] {
+    fn cube_of(&self, x: f32, y: f32, z: f32) -> ([usize; 3], u8) {
         debug_assert!(x >= 0.0 && y >= 0.0 && z >= 0.0, "negative coordinate ({x}, {y}, {z})");
-        let at = |v: f32, a: usize| ((v * self.inv_cell) as usize).min(self.dims[a] - 1);
-        [at(x, 0), at(y, 1), at(z, 2)]
+        let mut c = [0usize; 3];
+        let mut high = 0u8;
+        for (a, v) in [x, y, z].into_iter().enumerate() {
+            let t = v * self.inv_cell;
+            let i = (t as usize).min(self.dims[a] - 1);
+            c[a] = i;
+            high |= ((t - i as f32 >= 0.5) as u8) << a;
+        }
+        (c, high)
     }
 
     #[inline]
@@ -140,12 +166,12 @@ impl SpatialHash {
         (c[2] * self.dims[1] + c[1]) * self.dims[0] + c[0]
     }
 
-    /// Calls `f(t)` for every slot t in the 2 × 2 × 2 cubes nearest to slot
-    /// s's point, each exactly once: a superset of the points within half a
-    /// cube of it. Stops early and returns true as soon as `f` returns true.
+    /// The slots of the 2 × 2 × 2 cubes nearest to slot s's point, as up to
+    /// 4 runs `a..b` of x-adjacent cubes (the first `count` entries): a
+    /// superset of the points within half a cube of it, each slot once.
     #[inline]
-    pub fn any_near(&self, s: usize, mut f: impl FnMut(usize) -> bool) -> bool {
-        let c = self.cube_of(self.x[s], self.y[s], self.z[s]);
+    pub fn near_runs(&self, s: usize) -> ([(u32, u32); 4], usize) {
+        let c = self.slot_cube[s].map(usize::from);
         let h = self.frac_high[s];
         let range = |a: usize| {
             if h & (1 << a) != 0 {
@@ -154,14 +180,37 @@ impl SpatialHash {
                 (c[a].saturating_sub(1), c[a])
             }
         };
-        self.visit_box(range(0), range(1), range(2), &mut f)
+        let ((x0, x1), (y0, y1), (z0, z1)) = (range(0), range(1), range(2));
+        let mut runs = [(0, 0); 4];
+        let mut count = 0;
+        for cz in z0..=z1 {
+            for cy in y0..=y1 {
+                let row = self.linear([0, cy, cz]);
+                runs[count] = (self.start[row + x0], self.start[row + x1 + 1]);
+                count += 1;
+            }
+        }
+        (runs, count)
+    }
+
+    /// Calls `f(t)` for every slot t of [`SpatialHash::near_runs`]. Stops
+    /// early and returns true as soon as `f` returns true.
+    #[inline]
+    pub fn any_near(&self, s: usize, mut f: impl FnMut(usize) -> bool) -> bool {
+        let (runs, count) = self.near_runs(s);
+        runs[..count].iter().any(|&(a, b)| (a as usize..b as usize).any(&mut f))
+    }
+
+    /// Positions and radii in slot order: x, y, z, r.
+    pub fn columns(&self) -> [&[f32]; 4] {
+        [&self.x, &self.y, &self.z, &self.r]
     }
 
     /// As [`SpatialHash::any_near`], over the cubes within `layers` of slot
     /// s's cube along each axis: every point closer than `layers` × cell.
     #[inline]
     pub fn any_within(&self, s: usize, layers: usize, mut f: impl FnMut(usize) -> bool) -> bool {
-        let c = self.cube_of(self.x[s], self.y[s], self.z[s]);
+        let c = self.slot_cube[s].map(usize::from);
         let range = |a: usize| (c[a].saturating_sub(layers), (c[a] + layers).min(self.dims[a] - 1));
         self.visit_box(range(0), range(1), range(2), &mut f)
     }

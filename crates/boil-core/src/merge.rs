@@ -77,6 +77,28 @@ fn owned_pairs(
     }
 }
 
+/// Whether small slot s owns a touching pair: [`owned_pairs`]'s small case
+/// without branches in the candidate loop (the tests are combined with `&`,
+/// since most candidates fail them unpredictably).
+#[inline]
+fn owns_small_pair(hash: &SpatialHash, r_cut: f32, s: usize) -> bool {
+    let [xs, ys, zs, rs] = hash.columns();
+    let (p, r) = ([xs[s], ys[s], zs[s]], rs[s]);
+    let (runs, count) = hash.near_runs(s);
+    let mut hit = false;
+    for &(a, b) in &runs[..count] {
+        let (a, b) = (a as usize, b as usize);
+        for (t, (((&x, &y), &z), &rt)) in
+            (a..b).zip(xs[a..b].iter().zip(&ys[a..b]).zip(&zs[a..b]).zip(&rs[a..b]))
+        {
+            let (dx, dy, dz) = (p[0] - x, p[1] - y, p[2] - z);
+            let rr = r + rt;
+            hit |= (t > s) & (rt <= r_cut) & (dx * dx + dy * dy + dz * dz <= rr * rr);
+        }
+    }
+    hit
+}
+
 /// Largest value of a column (0 when empty).
 fn max_of(v: &[f32]) -> f32 {
     v.iter().copied().fold(0.0, f32::max)
@@ -144,7 +166,12 @@ impl Merger {
                 crate::par::for_chunks_mut(&mut self.flags, BUBBLES_PER_TASK, |c, flags| {
                     let base = c * BUBBLES_PER_TASK;
                     for (k, f) in flags.iter_mut().enumerate() {
-                        *f = owned_pairs(hash, r_cut, r_max, base + k, |_| true) as u8;
+                        let s = base + k;
+                        *f = if hash.slot(s).1 <= r_cut {
+                            owns_small_pair(hash, r_cut, s)
+                        } else {
+                            owned_pairs(hash, r_cut, r_max, s, |_| true)
+                        } as u8;
                     }
                 });
                 // Pass 2 (serial, few slots): list their pairs.
