@@ -242,7 +242,9 @@ impl Simulation {
         if !(x >= 0.0 && x <= c.width && z >= 0.0 && z <= c.length) || size == 0 {
             return false;
         }
-        self.launch_wave(x, z, size)
+        let launched = launch_wave(&mut self.waves, &self.scene.waves, &mut self.totals, x, z, size);
+        self.stats.waves = self.waves.len();
+        launched
     }
 
     /// Adds a free bubble of `size` quanta at `p` \[m\] (for scripted shots
@@ -265,16 +267,6 @@ impl Simulation {
         self.next_id = self.next_id.wrapping_add(1);
         self.totals.injected_quanta += size as u64;
         self.totals.alive_quanta += size as u64;
-        true
-    }
-
-    fn launch_wave(&mut self, x: f32, z: f32, size: u32) -> bool {
-        if self.waves.len() >= self.scene.waves.cap as usize {
-            self.totals.skipped_waves += 1;
-            return false;
-        }
-        self.waves.spawn(x, z, size, &self.scene.waves);
-        self.totals.waves_launched += 1;
         true
     }
 
@@ -337,12 +329,7 @@ impl Simulation {
         st.popped = self.bubbles.pop(h_c, |b, i| {
             popped_quanta += b.size[i] as u64;
             // PAPER: §4.1, a popping bubble launches a wave of its size.
-            if waves.len() < wave_params.cap as usize {
-                waves.spawn(b.x[i], b.z[i], b.size[i], wave_params);
-                totals.waves_launched += 1;
-            } else {
-                totals.skipped_waves += 1;
-            }
+            launch_wave(waves, wave_params, totals, b.x[i], b.z[i], b.size[i]);
         });
         self.bubbles.compact();
         self.totals.popped_quanta += popped_quanta;
@@ -403,6 +390,25 @@ impl Simulation {
         let mut clock = Stopwatch::start();
         self.surface_phases(&mut st, &mut clock);
     }
+}
+
+/// Launches a wave of `size` quanta at (x, z) unless the wave cap is
+/// reached; counts it either way. Returns whether it launched.
+fn launch_wave(
+    waves: &mut Waves,
+    p: &crate::scene::Waves,
+    totals: &mut Totals,
+    x: f32,
+    z: f32,
+    size: u32,
+) -> bool {
+    if waves.len() >= p.cap as usize {
+        totals.skipped_waves += 1;
+        return false;
+    }
+    waves.spawn(x, z, size, p);
+    totals.waves_launched += 1;
+    true
 }
 
 fn min_max(v: &[f32]) -> (f32, f32) {
