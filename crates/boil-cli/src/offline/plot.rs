@@ -126,73 +126,56 @@ fn save(
 }
 
 /// One line of a time-series chart: its legend, colour and value.
-type Line<T> = (&'static str, RGBColor, fn(&plot_data::Sample) -> T);
+type Line = (&'static str, RGBColor, fn(&plot_data::Sample) -> f64);
 
 fn t_end(d: &RunData) -> f64 {
     d.samples.last().map(|s| s.time).unwrap_or(1.0).max(1e-3)
 }
 
 fn counts(path: &Path, d: &RunData) -> Result<()> {
-    save(path, |root| {
-        let e = draw_err(path);
-        let top =
-            d.samples.iter().map(|s| s.attached.max(s.free).max(s.waves)).max().unwrap_or(1).max(1) as f64;
-        let mut c = ChartBuilder::on(root)
-            .caption("Bubbles and waves alive", ("sans-serif", 28))
-            .margin(16)
-            .x_label_area_size(44)
-            .y_label_area_size(64)
-            .build_cartesian_2d(0.0..t_end(d), 0.0..top * 1.08)
-            .map_err(&e)?;
-        c.configure_mesh().x_desc("time [s]").y_desc("count").draw().map_err(&e)?;
-        let series: [Line<usize>; 3] = [
-            ("attached bubbles", RGBColor(200, 80, 30), |s| s.attached),
-            ("free bubbles", RGBColor(30, 110, 200), |s| s.free),
-            ("waves", RGBColor(40, 160, 90), |s| s.waves),
-        ];
-        for (name, color, f) in series {
-            c.draw_series(LineSeries::new(
-                d.samples.iter().map(|s| (s.time, f(s) as f64)),
-                color.stroke_width(2),
-            ))
-            .map_err(&e)?
-            .label(name)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
-        }
-        c.configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(&e)?;
-        Ok(())
-    })
+    let series: [Line; 3] = [
+        ("attached bubbles", RGBColor(200, 80, 30), |s| s.attached as f64),
+        ("free bubbles", RGBColor(30, 110, 200), |s| s.free as f64),
+        ("waves", RGBColor(40, 160, 90), |s| s.waves as f64),
+    ];
+    time_series(path, d, "Bubbles and waves alive", "count", 64, &series)
 }
 
 fn vapour(path: &Path, d: &RunData) -> Result<()> {
+    let series: [Line; 3] = [
+        ("generated", RGBColor(200, 80, 30), |s| s.generated as f64),
+        ("popped", RGBColor(30, 110, 200), |s| s.popped as f64),
+        ("in bubbles", RGBColor(120, 120, 120), |s| (s.generated - s.popped) as f64),
+    ];
+    time_series(path, d, "Vapour generated and popped", "vapour [quanta]", 80, &series)
+}
+
+/// A chart of `series` against time, with a legend, from 0 to the largest
+/// value.
+fn time_series(
+    path: &Path,
+    d: &RunData,
+    caption: &str,
+    y_desc: &str,
+    y_label_width: u32,
+    series: &[Line],
+) -> Result<()> {
     save(path, |root| {
         let e = draw_err(path);
-        let top = d.samples.iter().map(|s| s.generated).max().unwrap_or(1).max(1) as f64;
+        let top = series.iter().flat_map(|&(_, _, f)| d.samples.iter().map(f)).fold(1.0f64, f64::max);
         let mut c = ChartBuilder::on(root)
-            .caption("Vapour generated and popped", ("sans-serif", 28))
+            .caption(caption, ("sans-serif", 28))
             .margin(16)
             .x_label_area_size(44)
-            .y_label_area_size(80)
+            .y_label_area_size(y_label_width)
             .build_cartesian_2d(0.0..t_end(d), 0.0..top * 1.08)
             .map_err(&e)?;
-        c.configure_mesh().x_desc("time [s]").y_desc("vapour [quanta]").draw().map_err(&e)?;
-        let series: [Line<u64>; 3] = [
-            ("generated", RGBColor(200, 80, 30), |s| s.generated),
-            ("popped", RGBColor(30, 110, 200), |s| s.popped),
-            ("in bubbles", RGBColor(120, 120, 120), |s| s.generated - s.popped),
-        ];
-        for (name, color, f) in series {
-            c.draw_series(LineSeries::new(
-                d.samples.iter().map(|s| (s.time, f(s) as f64)),
-                color.stroke_width(2),
-            ))
-            .map_err(&e)?
-            .label(name)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        c.configure_mesh().x_desc("time [s]").y_desc(y_desc).draw().map_err(&e)?;
+        for &(name, color, f) in series {
+            c.draw_series(LineSeries::new(d.samples.iter().map(|s| (s.time, f(s))), color.stroke_width(2)))
+                .map_err(&e)?
+                .label(name)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
         }
         c.configure_series_labels()
             .background_style(WHITE.mix(0.8))
