@@ -72,6 +72,12 @@ const SPECS: &[Spec] = &[
 /// grows as n²).
 const MAX_REFERENCE_BUBBLES: usize = 20_000;
 
+/// Steps of the untimed throwaway run before the first configuration.
+const PRIMING_STEPS: u32 = 10;
+
+/// Steps each configuration takes before its timed steps.
+const UNTIMED_STEPS: u32 = 5;
+
 /// One timed configuration.
 struct Row {
     scene: String,
@@ -121,6 +127,12 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
             sim.bubbles().len(),
             sim.waves().len()
         );
+        // A throwaway clone first: at 1e6 bubbles the first configuration
+        // timed after the warm-up ran its move phase 3x slower than the
+        // later ones, whatever its thread count and for more than 5 steps
+        // (a memory effect whose cause was not pinned down); with this run
+        // every configuration starts from the same warm state.
+        time(&sim, spec.name, "priming", max_threads, PRIMING_STEPS, None)?;
         for &t in &threads {
             let row = time(&sim, spec.name, &format!("fast, {t} thread{}", plural(t)), t, args.steps, None)?;
             print_row(&row);
@@ -188,7 +200,8 @@ fn warm_up(sim: &mut Simulation, spec: &Spec) -> f64 {
     start.elapsed().as_secs_f64()
 }
 
-/// Steps a clone of `sim` `steps` times on `threads` threads.
+/// Steps a clone of `sim` [`UNTIMED_STEPS`] times, then `steps` timed times,
+/// on `threads` threads.
 fn time(
     sim: &Simulation,
     scene: &str,
@@ -203,6 +216,9 @@ fn time(
     }
     let pool = pool(threads)?;
     let (mut bubbles, mut waves, mut phases) = (0.0, 0.0, [0.0f64; 6]);
+    // Untimed steps first: a fresh clone's first steps pay for touching its
+    // new memory (tens of ms at 1e6 bubbles), which is not the step's cost.
+    pool.install(|| (0..UNTIMED_STEPS).for_each(|_| s.step()));
     let start = Instant::now();
     pool.install(|| {
         for _ in 0..steps {
