@@ -25,7 +25,8 @@
 //! Module map (one file per part of the model, see `docs/model.md`):
 //! [`scene`] parameters and validation, [`floor`] §3.1 heating and diffusion,
 //! [`bubbles`] §3.2 particles and motion, [`hash`] the spatial hash,
-//! [`merge`] §3.2.2 merging, [`waves`] §4.1 ring waves, [`reflect`] wall
+//! [`merge`] §3.2.2 merging, [`nucleation`] where generated vapour goes,
+//! [`waves`] §4.1 ring waves, [`reflect`] wall
 //! images, [`surface`] §4 height grid and bubble effect, [`bspline`] §4.3
 //! up-sampling, [`sim`] the step, [`stats`] counters and timers.
 #![warn(missing_docs)]
