@@ -72,19 +72,9 @@ pub fn placement(s: &Snapshot, img: &HeightImage) -> ([f32; 3], [f32; 3]) {
 mod tests {
     use super::*;
 
+    /// The mesh tests' snapshot with these heights.
     fn snap(heights: Vec<f32>, nx: usize, nz: usize) -> Snapshot {
-        Snapshot {
-            index: 0,
-            time: 0.0,
-            width: 0.2,
-            length: 0.1,
-            depth: 0.05,
-            nx,
-            nz,
-            normals: vec![0.0; 3 * heights.len()],
-            heights,
-            bubbles: Vec::new(),
-        }
+        Snapshot { heights, ..crate::offline::mesh::tests::snap(nx, nz) }
     }
 
     fn decode(png_bytes: &[u8]) -> (u32, u32, Vec<u16>) {

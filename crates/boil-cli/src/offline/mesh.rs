@@ -71,7 +71,7 @@ impl SurfaceMesh {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     pub(crate) fn snap(nx: usize, nz: usize) -> Snapshot {
