@@ -39,6 +39,7 @@ pub mod maths;
 pub mod merge;
 pub mod nucleation;
 mod par;
+mod simd;
 pub mod presets;
 pub mod reflect;
 pub mod rng;

@@ -20,55 +20,35 @@ pub fn exp(x: f32) -> f32 {
     libm::expf(x)
 }
 
-/// sin(π u) for u ∈ \[−1, 1\], to within 1e-6 absolute.
+/// Coefficients `P₀ … P₄` of the polynomial `P` with
+/// sin(π u) ≈ u (1 − u²) P(u²) on \[−1, 1\].
 ///
-/// Folds u into \[−½, ½\] with sin(π u) = sin(π (±1 − u)) and evaluates the
-/// Taylor series of sin(π v) to v¹¹ (truncation below 6e-8 there). Eight
-/// multiplications, no branches the optimiser cannot turn into selects.
+/// sin(π u) vanishes at u = 0 and u = ±1, so sin(π u) / (u (1 − u²)) is a
+/// smooth even function on the whole interval (π at 0, π/2 at ±1); a
+/// degree-4 polynomial in u² (a Chebyshev fit) matches it to 3e-7 with no
+/// range reduction, and the product keeps the exact zeros at 0 and ±1.
+pub const SIN_PI_P: [f32; 5] = [3.141_591_8, -2.026_081_8, 0.523_734_6, -0.074_343_02, 0.005_895_34];
+
+/// sin(π u) for u ∈ \[−1, 1\], to within 1e-6 absolute; exactly 0 at 0 and ±1.
 #[inline]
 pub fn sin_pi(u: f32) -> f32 {
-    let sign = if u < 0.0 { -1.0 } else { 1.0 };
-    let v = if u.abs() > 0.5 { sign - u } else { u };
-    let v2 = v * v;
-    // Coefficients of sin(π v) = Σ (−1)^k π^(2k+1) v^(2k+1) / (2k+1)!.
-    const S1: f32 = core::f32::consts::PI;
-    const S3: f32 = -5.167_712_8;
-    const S5: f32 = 2.550_164;
-    const S7: f32 = -0.599_264_5;
-    const S9: f32 = 0.082_145_89;
-    const S11: f32 = -0.007_370_43;
-    v * (S1 + v2 * (S3 + v2 * (S5 + v2 * (S7 + v2 * (S9 + v2 * S11)))))
+    sin_pi_scaled(u, u * u, &SIN_PI_P)
 }
 
-/// [`sin_pi`] of four lanes at once, bit-identical to it lane by lane: see
-/// [`sin_pi_lanes`].
+/// `h` sin(π u) for u ∈ \[−1, 1\], given `u2 = u * u` and the coefficients
+/// `p = h SIN_PI_P` (each rounded to f32 on its own): u (1 − u²) times
+/// p(u²) by Horner's rule, 2 + 8 operations with no branch or select, the
+/// same sequence in every caller so that scalar and vector lanes agree bit
+/// for bit.
 #[inline(always)]
-pub fn sin_pi_x4(u: [f32; 4]) -> [f32; 4] {
-    sin_pi_lanes(u)
+pub fn sin_pi_scaled(u: f32, u2: f32, p: &[f32; 5]) -> f32 {
+    u * (1.0 - u2) * (p[0] + u2 * (p[1] + u2 * (p[2] + u2 * (p[3] + u2 * p[4]))))
 }
 
-/// [`sin_pi`] of `L` lanes at once, bit-identical to it lane by lane (the
-/// same operations in the same order), written so that the compiler turns
-/// it into one vector per step (SSE or AVX, wasm SIMD128).
-#[inline(always)]
-pub fn sin_pi_lanes<const L: usize>(u: [f32; L]) -> [f32; L] {
-    const S1: f32 = core::f32::consts::PI; // the same f32 as sin_pi's 3.141_592_7
-    const S3: f32 = -5.167_712_8;
-    const S5: f32 = 2.550_164;
-    const S7: f32 = -0.599_264_5;
-    const S9: f32 = 0.082_145_89;
-    const S11: f32 = -0.007_370_43;
-    let mut v = [0.0f32; L];
-    for l in 0..L {
-        let sign = if u[l] < 0.0 { -1.0 } else { 1.0 };
-        v[l] = if u[l].abs() > 0.5 { sign - u[l] } else { u[l] };
-    }
-    let mut out = [0.0f32; L];
-    for l in 0..L {
-        let v2 = v[l] * v[l];
-        out[l] = v[l] * (S1 + v2 * (S3 + v2 * (S5 + v2 * (S7 + v2 * (S9 + v2 * S11)))));
-    }
-    out
+/// `h SIN_PI_P`, the coefficients of [`sin_pi_scaled`] for amplitude `h`.
+#[inline]
+pub fn sin_pi_coefficients(h: f32) -> [f32; 5] {
+    SIN_PI_P.map(|c| h * c)
 }
 
 #[cfg(test)]
@@ -93,7 +73,21 @@ mod tests {
             assert_eq!(sin_pi(-u), -sin_pi(u));
         }
         assert_eq!(sin_pi(0.0), 0.0);
-        assert!(sin_pi(1.0).abs() < 1e-6 && sin_pi(-1.0).abs() < 1e-6);
+        assert_eq!(sin_pi(1.0), 0.0);
+        assert_eq!(sin_pi(-1.0), 0.0);
+    }
+
+    #[test]
+    fn the_scaled_sine_is_h_times_the_sine() {
+        for h in [1e-4f32, 3.3e-3, 1.0] {
+            let p = sin_pi_coefficients(h);
+            for i in -1000..=1000 {
+                let u = i as f32 / 1000.0;
+                let want = h as f64 * (std::f64::consts::PI * u as f64).sin();
+                let got = sin_pi_scaled(u, u * u, &p) as f64;
+                assert!((got - want).abs() < 1.2e-6 * h as f64, "h = {h}, u = {u}: {got} vs {want}");
+            }
+        }
     }
 
     #[test]

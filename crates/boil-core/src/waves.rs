@@ -11,10 +11,11 @@
 //! Storage is struct-of-arrays ([`Waves`]); retirement compacts in place,
 //! keeping the survivors' order, without allocating.
 
-use crate::maths::{cbrt, sin_pi, sin_pi_lanes};
+use crate::maths::{cbrt, sin_pi_coefficients, sin_pi_scaled};
 use crate::par;
 use crate::reflect::{image_coord, max_image_distance};
 use crate::scene::{Container, Waves as WaveParams};
+use crate::simd::{F32x4, I32x4, IOTA};
 use crate::surface::{band_rows, node_coord, node_range, Grid, RANGE_PAD};
 
 /// How ring waves are summed onto the surface grid.
@@ -134,20 +135,22 @@ impl Waves {
     }
 }
 
-/// One wave, ready to evaluate: height h \[m\], half-width w \[m\], 1/w
-/// \[m⁻¹\] and ring radius R \[m\].
+/// One wave, ready to evaluate: half-width w \[m\], 1/w \[m⁻¹\], ring radius
+/// R \[m\] and the sine coefficients for its height h \[m\]
+/// ([`sin_pi_coefficients`]).
 #[derive(Clone, Copy, Debug)]
 struct Ring {
-    h: f32,
     w: f32,
     inv_w: f32,
     r: f32,
+    p: [f32; 5],
 }
 
 /// `o` plus the ring's displacement at a node `ddx` \[m\] along x from the
 /// (image) centre, given the squared z offset `ddz2` \[m²\]: the one per-node
-/// formula of both methods, so they agree bit for bit. A node outside the
-/// ring is left exactly as it was (no `+ 0.0`, which would turn −0 into +0).
+/// formula of both methods, so they agree bit for bit. With
+/// `u = (d − R) / w`, a node is on the ring when `u² < 1`; a node off it is
+/// left exactly as it was (no `+ 0.0`, which would turn −0 into +0).
 ///
 /// PAPER: §4.1 EW_k = h sin(π (r − h − d_c) / w).
 /// DEVIATION: h sin(π (d − R) / w) on |d − R| < w only, because the printed
@@ -158,10 +161,10 @@ struct Ring {
 #[inline(always)]
 fn ring_add(o: f32, ddx: f32, ddz2: f32, ring: &Ring) -> f32 {
     let d = (ddx * ddx + ddz2).sqrt();
-    let t = d - ring.r;
-    let v = ring.h * sin_pi(t * ring.inv_w);
-    if t.abs() < ring.w {
-        o + v
+    let u = (d - ring.r) * ring.inv_w;
+    let u2 = u * u;
+    if u2 < 1.0 {
+        o + sin_pi_scaled(u, u2, &ring.p)
     } else {
         o
     }
@@ -218,18 +221,20 @@ fn every_node_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize
 
 #[inline]
 fn ring_of(w: &Waves, k: usize) -> Ring {
-    let (h, wd) = (w.height[k], w.width[k]);
-    Ring { h, w: wd, inv_w: 1.0 / wd, r: w.radius[k] }
+    let wd = w.width[k];
+    Ring { w: wd, inv_w: 1.0 / wd, r: w.radius[k], p: sin_pi_coefficients(w.height[k]) }
 }
 
-/// The fast path: rows `iz0..` of `band`; per wave and image only the rows
-/// that the annulus `[R − w, R + w]` (padded by [`RANGE_PAD`]) reaches, and
-/// in each row only the outer chord minus the inner chord. Every node that
-/// the per-node test can accept is visited exactly once; the others visited
-/// are left unchanged by it.
+/// The fast path: rows `iz0..` of `band`; per wave, per image whose
+/// padded disk reaches the container, only the rows that the annulus
+/// `[R − w, R + w]` (padded by [`RANGE_PAD`]) reaches, and in each row only
+/// the outer chord minus the inner chord. Every node that the per-node test
+/// can accept is visited exactly once; the others visited are left
+/// unchanged by it.
 ///
-/// Runs in 8 lanes (AVX2) where the CPU has them, else in 4 (SSE, wasm
-/// SIMD128); both give the same bits, every lane being [`ring_add`].
+/// Compiled for AVX2 where the CPU has it (VEX encoding, 256-bit pairs),
+/// else for the baseline (SSE, wasm SIMD128); both give the same bits,
+/// every lane being [`ring_add`].
 fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
     #[cfg(target_arch = "x86_64")]
     {
@@ -240,12 +245,11 @@ fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, b
             return;
         }
     }
-    annulus_lanes::<4>(w, c, order, grid, iz0, band);
+    annulus_lanes(w, c, order, grid, iz0, band);
 }
 
-/// [`annulus_lanes`] in [`AVX2_LANES`] lanes, compiled for AVX2 (VEX
-/// encoding, blends). FMA stays off, so every product and sum is rounded on
-/// its own, exactly as in [`ring_add`].
+/// [`annulus_lanes`] compiled for AVX2. FMA stays off, so every product and
+/// sum is rounded on its own, exactly as in [`ring_add`].
 ///
 /// # Safety
 ///
@@ -253,176 +257,255 @@ fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, b
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn annulus_band_avx2(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
-    annulus_lanes::<AVX2_LANES>(w, c, order, grid, iz0, band);
+    annulus_lanes(w, c, order, grid, iz0, band);
 }
 
-/// Lanes of the AVX2 build. 8 lanes run about 15 % fewer instructions
-/// (callgrind) but are slower on CPUs that split 256-bit operations in two
-/// (measured on AMD Zen 1: 8.1 ms against 6.7 ms per `paper` wave pass);
-/// any value gives the same bits.
-#[cfg(target_arch = "x86_64")]
-const AVX2_LANES: usize = 4;
+/// Nodes per block: one vector of [`F32x4`].
+const L: usize = 4;
 
-/// Most image columns of any reflection order (`2 × 8 + 1`).
-const MAX_IMAGES: usize = 17;
+/// A ring's constants in every lane.
+#[derive(Clone, Copy)]
+struct RingLanes {
+    r: F32x4,
+    inv_w: F32x4,
+    p: [F32x4; 5],
+}
 
-/// [`annulus_band`] in blocks of `L` nodes. Loops run wave, image row `j`,
-/// grid row, image column `i`, so every node still sums its terms in wave
-/// order, then image order, and the chord half-widths of a grid row are
-/// shared by the images of one `j`.
+impl RingLanes {
+    #[inline(always)]
+    fn of(ring: &Ring) -> RingLanes {
+        RingLanes { r: F32x4::splat(ring.r), inv_w: F32x4::splat(ring.inv_w), p: ring.p.map(F32x4::splat) }
+    }
+}
+
+/// [`annulus_band`]. Loops run wave, image row `j`, image column `i`, grid
+/// row, so every node sums its terms in wave order, then image order. The
+/// chords of four grid rows are found at once ([`chords_x4`]); each row
+/// then gets one block for its left chord and one for its right, whatever
+/// their lengths (a ring is typically a few nodes thick), and a further
+/// block per [`L`] nodes of a longer chord.
 #[inline(always)]
-fn annulus_lanes<const L: usize>(
-    w: &Waves,
-    c: &Container,
-    order: u32,
-    grid: &Grid,
-    iz0: usize,
-    band: &mut [f32],
-) {
-    let n = (order as i32).min(MAX_IMAGES as i32 / 2);
+fn annulus_lanes(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
+    let n = order as i32;
     let nx = grid.nx;
     let iz1 = iz0 + band.len() / nx;
-    let (inv_dx, inv_dz) = (1.0 / grid.dx, 1.0 / grid.dz);
-    // The band's extent along z [m]: no node of it lies outside.
+    let inv_dz = 1.0 / grid.dz;
+    // The band's extent along z and the grid's along x [m]: no node of
+    // them lies outside.
     let (z_lo, z_hi) = (iz0 as f32 * grid.dz, iz1 as f32 * grid.dz);
+    let x_hi = nx as f32 * grid.dx;
     // Bound on |cx| + |cz| of every image centre, for the padding.
     let span = (n + 1) as f32 * (c.width.abs() + c.length.abs());
-    let mut cxs = [0.0f32; MAX_IMAGES];
-    let cxs = &mut cxs[..(2 * n + 1) as usize];
     for k in 0..w.len() {
         let ring = ring_of(w, k);
+        let lanes = RingLanes::of(&ring);
         let pad = RANGE_PAD * (w.x[k].abs() + w.z[k].abs() + span + ring.r + ring.w);
         let ro = ring.r + ring.w + pad;
         let ri = ring.r - ring.w - pad;
-        let (ro2, ri2) = (ro * ro, ri * ri);
-        for (cx, i) in cxs.iter_mut().zip(-n..=n) {
-            *cx = image_coord(w.x[k], c.width, i);
-        }
+        let (ro2, ri2) = (ro * ro, if ri > 0.0 { ri * ri } else { 0.0 });
         for j in -n..=n {
             let cz = image_coord(w.z[k], c.length, j);
             if cz + ro < z_lo || cz - ro > z_hi {
                 continue;
             }
-            let (r_lo, r_hi) = node_range(cz, ro, inv_dz, grid.nz);
-            for iz in r_lo.max(iz0)..r_hi.min(iz1) {
-                let ddz = node_coord(iz, grid.dz) - cz;
-                let ddz2 = ddz * ddz;
-                let out2 = ro2 - ddz2;
-                if out2 <= 0.0 {
+            for i in -n..=n {
+                let cx = image_coord(w.x[k], c.width, i);
+                // Distances [m] from the centre to the nearer and the
+                // farther end of the rows along x.
+                let near = if cx < 0.0 {
+                    -cx
+                } else if cx > x_hi {
+                    cx - x_hi
+                } else {
+                    0.0
+                };
+                let far = cx.abs().max((cx - x_hi).abs());
+                if near >= ro {
                     continue;
                 }
-                let in2 = if ri > 0.0 { ri2 - ddz2 } else { 0.0 };
-                let (ho, hi) = (out2.sqrt(), if in2 > 0.0 { in2.sqrt() } else { 0.0 });
-                let halves = [-ho, ho, -hi, hi];
-                let row = &mut band[(iz - iz0) * nx..][..nx];
-                for &cx in cxs.iter() {
-                    let bounds = chord_bounds(cx, halves, inv_dx, nx as f32);
-                    ring_row::<L>(row, bounds, grid.dx, cx, ddz2, &ring);
+                // Rows the outer circle reaches within the grid's x range,
+                // less the rows its hole covers from end to end.
+                let reach = (ro2 - near * near).sqrt() + pad;
+                let (r_lo, r_hi) = node_range(cz, reach, inv_dz, grid.nz);
+                let (r_lo, r_hi) = (r_lo.max(iz0), r_hi.min(iz1));
+                let hollow2 = ri2 - far * far;
+                let (h_lo, h_hi) = if hollow2 > 0.0 {
+                    hollow_rows(cz, hollow2.sqrt() - 2.0 * pad, inv_dz, r_lo, r_hi)
+                } else {
+                    (r_hi, r_hi)
+                };
+                let image = Image { cx, cz, ro2, ri2 };
+                // A centre left of the grid has no node on its left chords,
+                // one right of it none on its right chords.
+                for (lo, hi) in [(r_lo, h_lo), (h_hi, r_hi)] {
+                    match (cx > 0.0, cx < x_hi) {
+                        (true, true) => image.rows::<true, true>(lo, hi, iz0, grid, band, &ring, &lanes),
+                        (false, _) => image.rows::<false, true>(lo, hi, iz0, grid, band, &ring, &lanes),
+                        (true, false) => image.rows::<true, false>(lo, hi, iz0, grid, band, &ring, &lanes),
+                    }
                 }
             }
         }
     }
 }
 
-/// The chord of one row of `n` nodes (spacing `1 / inv_sp`) through a ring
-/// centred at `c`: `[a, b, e0, e1]` with `a..b` the nodes that may lie
-/// within `ho` of `c` (padded) and `e0..e1` those surely within `hi` of it
-/// (the hole, empty when `hi = 0`), for `halves = [−ho, ho, −hi, hi]`.
+/// The rows `lo..hi` within `r_lo..r_hi` whose nodes all lie within `q`
+/// \[m\] of `cz` along z, or fewer (an empty range, at `r_hi`, if none): a
+/// row is counted only if its node lies strictly inside `(cz − q, cz + q)`
+/// with a node's margin of rounding.
+fn hollow_rows(cz: f32, q: f32, inv_dz: f32, r_lo: usize, r_hi: usize) -> (usize, usize) {
+    if q <= 0.0 {
+        return (r_hi, r_hi);
+    }
+    // Node iz is at (iz + ½) dz: inside when (cz − q)/dz − ½ < iz < (cz + q)/dz − ½.
+    let lo = ((cz - q) * inv_dz - 0.5).floor() + 2.0;
+    let hi = ((cz + q) * inv_dz - 0.5).ceil() - 1.0;
+    if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) || hi <= r_lo as f32 || lo >= r_hi as f32 {
+        return (r_hi, r_hi);
+    }
+    let lo = (lo.max(r_lo as f32) as usize).min(r_hi);
+    let hi = (hi as usize).clamp(lo, r_hi);
+    (lo, hi)
+}
+
+/// One image of a ring: its centre (cx, cz) \[m\] and the padded outer and
+/// inner squared radii \[m²\].
+struct Image {
+    cx: f32,
+    cz: f32,
+    ro2: f32,
+    ri2: f32,
+}
+
+impl Image {
+    /// Adds the ring to the grid rows `lo..hi` of `band` (which starts at
+    /// row `iz0`), the left chords only if `LEFT`, the right only if
+    /// `RIGHT`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn rows<const LEFT: bool, const RIGHT: bool>(
+        &self,
+        lo: usize,
+        hi: usize,
+        iz0: usize,
+        grid: &Grid,
+        band: &mut [f32],
+        ring: &Ring,
+        lanes: &RingLanes,
+    ) {
+        let nx = grid.nx;
+        let mut iz = lo;
+        while iz < hi {
+            let [a, b, e0, e1] = chords_x4(iz, hi, self.cz, self.cx, self.ro2, self.ri2, grid);
+            for q in 0..4.min(hi - iz) {
+                let ddz = node_coord(iz + q, grid.dz) - self.cz;
+                let ddz2 = ddz * ddz;
+                let row = &mut band[(iz + q - iz0) * nx..][..nx];
+                if nx < L {
+                    for (ix, o) in row.iter_mut().enumerate().take(b[q] as usize).skip(a[q] as usize) {
+                        *o = ring_add(*o, node_coord(ix, grid.dx) - self.cx, ddz2, ring);
+                    }
+                    continue;
+                }
+                let at = Row { dx: grid.dx, cx: self.cx, ddz2 };
+                if LEFT {
+                    at.chord(row, a[q], e0[q], lanes);
+                }
+                if RIGHT {
+                    at.chord(row, e1[q], b[q], lanes);
+                }
+            }
+            iz += 4;
+        }
+    }
+}
+
+/// The chords of the four grid rows `iz..iz + 4` through the image at
+/// (cx, cz) of a ring of padded outer and inner squared radii `ro2`, `ri2`
+/// \[m²\]: `[a, b, e0, e1]`, lane `q` for row `iz + q`, with `a..b` the nodes
+/// that may lie within the outer radius of the centre and `e0..e1` those
+/// surely within the inner one (the hole, empty when there is none). Rows
+/// from `r_hi` on get empty chords.
 ///
 /// Node `q` sits at index-space coordinate `q + ½`, so the nodes between
-/// two coordinates `x₀ < x₁` are those from `x₀ / sp` to `x₁ / sp`, each
+/// two coordinates `x₀ < x₁` are those from `x₀ / dx` to `x₁ / dx`, each
 /// rounded to the nearest integer. Rounding either way by half a node at
 /// most moves a bound onto a node exactly at `x₀` or `x₁`, which
-/// [`RANGE_PAD`] keeps outside the annulus (or inside its hole). The four
-/// bounds are computed as one vector.
+/// [`RANGE_PAD`] keeps outside the annulus (or inside its hole). The
+/// rounding adds 1.5 × 2²³, which leaves the nearest integer in the low
+/// mantissa bits (any `nx ≤ 2²²` the scene allows), after clamping to
+/// `[0, nx]`.
 #[inline(always)]
-fn chord_bounds(c: f32, halves: [f32; 4], inv_sp: f32, n: f32) -> [u32; 4] {
-    let mut out = [0u32; 4];
-    for l in 0..4 {
-        out[l] = node_bound((c + halves[l]) * inv_sp, n);
-    }
-    out
-}
-
-/// The integer nearest to `v` clamped to `[0, n]` (`n ≤ 2²²`, any integer
-/// the scene allows), without a float-to-integer conversion: adding
-/// 1.5 × 2²³ leaves the rounded value in the low mantissa bits.
-#[inline(always)]
-fn node_bound(v: f32, n: f32) -> u32 {
+#[allow(clippy::too_many_arguments)]
+fn chords_x4(iz: usize, r_hi: usize, cz: f32, cx: f32, ro2: f32, ri2: f32, grid: &Grid) -> [[i32; 4]; 4] {
     const MAGIC: f32 = 12_582_912.0;
-    let v = if v > 0.0 { v } else { 0.0 };
-    let v = if v < n { v } else { n };
-    (v + MAGIC).to_bits().wrapping_sub(MAGIC.to_bits())
+    let zero = F32x4::splat(0.0);
+    let rows = I32x4::splat(iz as i32).add(I32x4::from_array(IOTA));
+    let live = I32x4::splat(r_hi as i32).gt(rows);
+    // node_coord(iz + q, dz) − cz.
+    let ddz = rows.to_f32().add(F32x4::splat(0.5)).mul(F32x4::splat(grid.dz)).sub(F32x4::splat(cz));
+    let ddz2 = ddz.mul(ddz);
+    let out2 = F32x4::splat(ro2).sub(ddz2);
+    let in2 = F32x4::splat(ri2).sub(ddz2);
+    let ho = out2.and(zero.lt(out2).and(live)).sqrt();
+    let hi = in2.and(zero.lt(in2).and(live)).sqrt();
+    let (c, inv_dx, n) = (F32x4::splat(cx), F32x4::splat(1.0 / grid.dx), F32x4::splat(grid.nx as f32));
+    let bound = |half: F32x4, sign: bool| {
+        let x = if sign { c.add(half) } else { c.sub(half) };
+        let v = x.mul(inv_dx);
+        let v = v.and(zero.lt(v));
+        let v = v.select(v.lt(n), n);
+        v.add(F32x4::splat(MAGIC)).to_bits().sub(I32x4::splat(MAGIC.to_bits() as i32)).to_array()
+    };
+    [bound(ho, false), bound(ho, true), bound(hi, false), bound(hi, true)]
 }
 
-/// The bits of −0.0, the exact additive identity.
-const NEG_ZERO: u32 = 0x8000_0000;
-
-/// Adds the ring to the nodes `a..b` less the hole `e0..e1` of one row
-/// (`bounds = [a, b, e0, e1]`, see [`chord_bounds`]), in blocks of `L`
-/// consecutive nodes. A block may run past `b` or into the hole: the ring
-/// test rejects those lanes; the next block then starts after the hole. A
-/// block that would pass the row's end is shifted back, its lanes already
-/// done masked off.
-#[inline(always)]
-fn ring_row<const L: usize>(row: &mut [f32], bounds: [u32; 4], dx: f32, cx: f32, ddz2: f32, ring: &Ring) {
-    let [a, b, e0, e1] = bounds.map(|v| v as usize);
-    if row.len() < L {
-        for (ix, o) in row.iter_mut().enumerate().take(b).skip(a) {
-            *o = ring_add(*o, node_coord(ix, dx) - cx, ddz2, ring);
-        }
-        return;
-    }
-    let last = row.len() - L;
-    let mut s = a;
-    while s < b {
-        if s > last {
-            let block: &mut [f32; L] = (&mut row[last..]).try_into().expect("L nodes");
-            ring_block(block, last as i32, (s - last) as i32, dx, cx, ddz2, ring);
-            return;
-        }
-        let block: &mut [f32; L] = (&mut row[s..s + L]).try_into().expect("L nodes");
-        ring_block(block, s as i32, 0, dx, cx, ddz2, ring);
-        s += L;
-        if s >= e0 && s < e1 {
-            s = e1;
-        }
-    }
-}
-
-/// [`ring_add`] on the `L` nodes `first..first + L` of a row, lanes below
-/// `lo` left unchanged.
-///
-/// Per lane this is [`ring_add`] exactly: the same operations, with
-/// [`sin_pi_lanes`] for `sin_pi`, and "unchanged" written as `o + (−0.0)`,
-/// which is `o` bit for bit for every `o` (±0 included), so the block needs
-/// no branch and vectorises.
-#[inline(always)]
-fn ring_block<const L: usize>(
-    block: &mut [f32; L],
-    first: i32,
-    lo: i32,
+/// One grid row against one image of a ring: node spacing `dx` \[m\], the
+/// image centre's x \[m\] and the row's squared z distance to it \[m²\].
+struct Row {
     dx: f32,
     cx: f32,
     ddz2: f32,
-    ring: &Ring,
-) {
-    let mut t = [0.0f32; L];
-    let mut u = [0.0f32; L];
-    for l in 0..L {
-        // node_coord(first + l, dx), in i32 lanes.
-        let ddx = ((first + l as i32) as f32 + 0.5) * dx - cx;
-        t[l] = (ddx * ddx + ddz2).sqrt() - ring.r;
-        u[l] = t[l] * ring.inv_w;
+}
+
+impl Row {
+    /// Adds the ring to the nodes `s..e` of a row of at least [`L`] nodes:
+    /// one block whatever the chord's length (a ring is typically a few
+    /// nodes thick), then one per further [`L`] nodes.
+    #[inline(always)]
+    fn chord(&self, row: &mut [f32], s: i32, e: i32, ring: &RingLanes) {
+        self.block(row, s, e, ring);
+        let mut s = s + L as i32;
+        while s < e {
+            self.block(row, s, e, ring);
+            s += L as i32;
+        }
     }
-    let sin = sin_pi_lanes(u);
-    for l in 0..L {
-        let on = (t[l].abs() < ring.w) & (l as i32 >= lo);
-        // (ring.h sin) where on, −0.0 elsewhere, as a bit mask: a select
-        // here would be turned into a branch around the whole lane.
-        let mask = 0u32.wrapping_sub(on as u32);
-        let v = (ring.h * sin[l]).to_bits() & mask | NEG_ZERO & !mask;
-        block[l] += f32::from_bits(v);
+
+    /// [`ring_add`] on the nodes `s..e` ∩ `s..s + L` of `row`: the block of
+    /// [`L`] nodes from `s`, or ending at the row's end if that is nearer,
+    /// its lanes outside `s..e` masked off.
+    ///
+    /// Per lane this is [`ring_add`] exactly: the same operations, and
+    /// "off" added as −0.0, which is `o` bit for bit for every `o` (±0
+    /// included), so the block is one vector per step.
+    #[inline(always)]
+    fn block(&self, row: &mut [f32], s: i32, e: i32, ring: &RingLanes) {
+        let f = s.min((row.len() - L) as i32);
+        let idx = I32x4::splat(f).add(I32x4::from_array(IOTA));
+        let chord = I32x4::splat(s).gt(idx).and_not(I32x4::splat(e).gt(idx));
+        // node_coord(ix, dx) − cx.
+        let ddx = idx.to_f32().add(F32x4::splat(0.5)).mul(F32x4::splat(self.dx)).sub(F32x4::splat(self.cx));
+        let d = ddx.mul(ddx).add(F32x4::splat(self.ddz2)).sqrt();
+        let u = d.sub(ring.r).mul(ring.inv_w);
+        let u2 = u.mul(u);
+        let on = u2.lt(F32x4::splat(1.0)).and(chord);
+        let p = &ring.p;
+        let poly = p[0].add(u2.mul(p[1].add(u2.mul(p[2].add(u2.mul(p[3].add(u2.mul(p[4]))))))));
+        // sin_pi_scaled: u (1 − u²) p(u²).
+        let term = u.mul(F32x4::splat(1.0).sub(u2)).mul(poly);
+        let cell = &mut row[f as usize..];
+        F32x4::load(cell).add(term.select(on, F32x4::splat(-0.0))).store(cell);
     }
 }
 
@@ -443,17 +526,6 @@ mod tests {
         let mut out = vec![0.0; grid.len()];
         accumulate(w, c, order, grid, method, &mut out);
         out
-    }
-
-    #[test]
-    fn the_four_lane_sine_is_sin_pi_bit_for_bit() {
-        for k in -2500..2500 {
-            let u = [k as f32 * 4e-4, k as f32 * 4e-4 + 1e-4, -0.0, 0.5 + k as f32 * 1e-7];
-            let x4 = crate::maths::sin_pi_x4(u);
-            for l in 0..4 {
-                assert_eq!(x4[l].to_bits(), sin_pi(u[l]).to_bits(), "u = {}", u[l]);
-            }
-        }
     }
 
     #[test]
