@@ -31,7 +31,7 @@ pub struct SpatialHash {
     /// Point index of each slot.
     order: Vec<u32>,
     /// Cube of each point (by point index).
-    cube: Vec<u32>,
+    located: Vec<Located>,
     /// Coordinates and radius of each slot, in slot order.
     x: Vec<f32>,
     y: Vec<f32>,
@@ -42,18 +42,41 @@ pub struct SpatialHash {
     /// Bit k set where the slot's point lies in the upper half of its cube
     /// along axis k (x, y, z).
     frac_high: Vec<u8>,
-    scratch_cube: Vec<[u16; 3]>,
-    scratch_high: Vec<u8>,
 }
+
+/// NaN slots after the last in [`SpatialHash::columns`], so that a vector
+/// of four slots starting at any slot can be loaded; every comparison with
+/// them is false.
+pub const GUARD_SLOTS: usize = 4;
 
 /// Slots per parallel task of the gathers into slot order.
 const GATHER_CHUNK: usize = 16_384;
 
-/// Reorders `v` (indexed by point) into slot order, through `scratch`.
-fn permute<T: Copy>(v: &mut Vec<T>, order: &[u32], scratch: &mut Vec<T>) {
-    scratch.clear();
-    scratch.extend(order.iter().map(|&i| v[i as usize]));
-    std::mem::swap(v, scratch);
+/// A point's cube: its linear index, its coordinates, and its half-cube
+/// bits (bit k set in the upper half along axis k).
+#[derive(Clone, Copy, Debug, Default)]
+struct Located {
+    linear: u32,
+    cube: [u16; 3],
+    high: u8,
+}
+
+/// The cube of point `p`, clamped to a grid of `dims` cubes of side
+/// `1 / inv_cell`. Coordinates are container coordinates, never negative,
+/// so truncation is the floor.
+#[inline]
+fn locate(p: [f32; 3], inv_cell: f32, dims: [usize; 3]) -> Located {
+    debug_assert!(p.iter().all(|&v| v >= 0.0), "negative coordinate {p:?}");
+    let mut c = [0usize; 3];
+    let mut high = 0u8;
+    for (a, v) in p.into_iter().enumerate() {
+        let t = v * inv_cell;
+        let i = (t as usize).min(dims[a] - 1);
+        c[a] = i;
+        high |= ((t - i as f32 >= 0.5) as u8) << a;
+    }
+    let linear = (c[2] * dims[1] + c[1]) * dims[0] + c[0];
+    Located { linear: linear as u32, cube: [c[0] as u16, c[1] as u16, c[2] as u16], high }
 }
 
 /// Smallest cube fraction: cubes are never smaller than this share of the
@@ -75,6 +98,11 @@ impl SpatialHash {
     /// Whether the index is empty.
     pub fn is_empty(&self) -> bool {
         self.order.is_empty()
+    }
+
+    /// The point index of every slot, in slot order.
+    pub fn order(&self) -> &[u32] {
+        &self.order
     }
 
     /// Point index of slot `s`.
@@ -104,18 +132,19 @@ impl SpatialHash {
         let cubes = self.dims[0] * self.dims[1] * self.dims[2];
         self.start.clear();
         self.start.resize(cubes + 1, 0);
-        self.cube.clear();
-        self.slot_cube.clear();
-        self.frac_high.clear();
-        // The cubes and half-cube bits, by point for now (moved to slot order
-        // below); `slot_cube` and `frac_high` serve as scratch.
-        for i in 0..n {
-            let (c, high) = self.cube_of(x[i], y[i], z[i]);
-            let lin = self.linear(c);
-            self.cube.push(lin as u32);
-            self.slot_cube.push([c[0] as u16, c[1] as u16, c[2] as u16]);
-            self.frac_high.push(high);
-            self.start[lin] += 1;
+        // Every point's cube, in parallel; then the counting sort.
+        self.located.clear();
+        self.located.resize(n, Located::default());
+        let (inv_cell, dims) = (self.inv_cell, self.dims);
+        crate::par::for_chunks_mut(&mut self.located, GATHER_CHUNK, |c, out| {
+            let base = c * GATHER_CHUNK;
+            for (k, o) in out.iter_mut().enumerate() {
+                let i = base + k;
+                *o = locate([x[i], y[i], z[i]], inv_cell, dims);
+            }
+        });
+        for l in &self.located {
+            self.start[l.linear as usize] += 1;
         }
         let mut sum = 0u32;
         for s in self.start.iter_mut() {
@@ -125,40 +154,37 @@ impl SpatialHash {
         self.order.clear();
         self.order.resize(n, 0);
         for i in (0..n).rev() {
-            let c = self.cube[i] as usize;
+            let c = self.located[i].linear as usize;
             self.start[c] -= 1;
             self.order[self.start[c] as usize] = i as u32;
         }
         let order = &self.order;
         for (dst, src) in [(&mut self.x, x), (&mut self.y, y), (&mut self.z, z), (&mut self.r, r)] {
             dst.clear();
-            dst.resize(n, 0.0);
-            // Random reads: in parallel, so both cores wait on memory at once.
-            crate::par::for_chunks_mut(dst, GATHER_CHUNK, |c, out| {
-                for (k, o) in out.iter_mut().enumerate() {
-                    *o = src[order[c * GATHER_CHUNK + k] as usize];
+            dst.resize(n + GUARD_SLOTS, f32::NAN);
+            // Random reads (unless the points are stored nearly in cube
+            // order): in parallel, so both cores wait on memory at once.
+            crate::par::for_chunks_mut(&mut dst[..n], GATHER_CHUNK, |c, out| {
+                for (o, &i) in out.iter_mut().zip(&order[c * GATHER_CHUNK..]) {
+                    *o = src[i as usize];
                 }
             });
         }
-        permute(&mut self.slot_cube, &self.order, &mut self.scratch_cube);
-        permute(&mut self.frac_high, &self.order, &mut self.scratch_high);
-    }
-
-    /// Cube of a point, clamped to the grid, and its half-cube bits (bit k
-    /// set in the upper half along axis k). Coordinates are container
-    /// coordinates, never negative, so truncation is the floor.
-    #[inline]
-    fn cube_of(&self, x: f32, y: f32, z: f32) -> ([usize; 3], u8) {
-        debug_assert!(x >= 0.0 && y >= 0.0 && z >= 0.0, "negative coordinate ({x}, {y}, {z})");
-        let mut c = [0usize; 3];
-        let mut high = 0u8;
-        for (a, v) in [x, y, z].into_iter().enumerate() {
-            let t = v * self.inv_cell;
-            let i = (t as usize).min(self.dims[a] - 1);
-            c[a] = i;
-            high |= ((t - i as f32 >= 0.5) as u8) << a;
-        }
-        (c, high)
+        let located = &self.located;
+        self.slot_cube.clear();
+        self.slot_cube.resize(n, [0; 3]);
+        crate::par::for_chunks_mut(&mut self.slot_cube, GATHER_CHUNK, |c, out| {
+            for (o, &i) in out.iter_mut().zip(&order[c * GATHER_CHUNK..]) {
+                *o = located[i as usize].cube;
+            }
+        });
+        self.frac_high.clear();
+        self.frac_high.resize(n, 0);
+        crate::par::for_chunks_mut(&mut self.frac_high, GATHER_CHUNK, |c, out| {
+            for (o, &i) in out.iter_mut().zip(&order[c * GATHER_CHUNK..]) {
+                *o = located[i as usize].high;
+            }
+        });
     }
 
     #[inline]
@@ -173,12 +199,12 @@ impl SpatialHash {
     pub fn near_runs(&self, s: usize) -> ([(u32, u32); 4], usize) {
         let c = self.slot_cube[s].map(usize::from);
         let h = self.frac_high[s];
+        // The cube and its neighbour on the side of the point, clamped to
+        // the grid; computed without branches (the bits are random).
         let range = |a: usize| {
-            if h & (1 << a) != 0 {
-                (c[a], (c[a] + 1).min(self.dims[a] - 1))
-            } else {
-                (c[a].saturating_sub(1), c[a])
-            }
+            let up = ((h >> a) & 1) as usize;
+            let lo = (c[a] + up).saturating_sub(1);
+            (lo, (c[a] + up).min(self.dims[a] - 1))
         };
         let ((x0, x1), (y0, y1), (z0, z1)) = (range(0), range(1), range(2));
         let mut runs = [(0, 0); 4];
@@ -193,6 +219,26 @@ impl SpatialHash {
         (runs, count)
     }
 
+    /// The runs of [`SpatialHash::near_runs`] as exactly four `a..b`,
+    /// without branches: at the grid's border, where a neighbour cube is
+    /// clamped onto the point's own, a run may appear twice. For tests
+    /// whose answer does not change when a slot is seen twice.
+    #[inline(always)]
+    pub fn near_runs_repeating(&self, s: usize) -> [(u32, u32); 4] {
+        let c = self.slot_cube[s].map(usize::from);
+        let h = self.frac_high[s];
+        let range = |a: usize| {
+            let up = ((h >> a) & 1) as usize;
+            ((c[a] + up).saturating_sub(1), (c[a] + up).min(self.dims[a] - 1))
+        };
+        let ((x0, x1), (y0, y1), (z0, z1)) = (range(0), range(1), range(2));
+        let run = |cy: usize, cz: usize| {
+            let row = self.linear([0, cy, cz]);
+            (self.start[row + x0], self.start[row + x1 + 1])
+        };
+        [run(y0, z0), run(y1, z0), run(y0, z1), run(y1, z1)]
+    }
+
     /// Calls `f(t)` for every slot t of [`SpatialHash::near_runs`]. Stops
     /// early and returns true as soon as `f` returns true.
     #[inline]
@@ -201,7 +247,8 @@ impl SpatialHash {
         runs[..count].iter().any(|&(a, b)| (a as usize..b as usize).any(&mut f))
     }
 
-    /// Positions and radii in slot order: x, y, z, r.
+    /// Positions and radii in slot order: x, y, z, r, each followed by
+    /// [`GUARD_SLOTS`] NaN slots.
     pub fn columns(&self) -> [&[f32]; 4] {
         [&self.x, &self.y, &self.z, &self.r]
     }
@@ -213,6 +260,22 @@ impl SpatialHash {
         let c = self.slot_cube[s].map(usize::from);
         let range = |a: usize| (c[a].saturating_sub(layers), (c[a] + layers).min(self.dims[a] - 1));
         self.visit_box(range(0), range(1), range(2), &mut f)
+    }
+
+    /// Calls `f(a, b)` for every run `a..b` of slots of the cubes that
+    /// [`SpatialHash::any_within`] visits (one run per row of x-adjacent
+    /// cubes), each slot in one run.
+    #[inline]
+    pub fn runs_within(&self, s: usize, layers: usize, mut f: impl FnMut(u32, u32)) {
+        let c = self.slot_cube[s].map(usize::from);
+        let range = |a: usize| (c[a].saturating_sub(layers), (c[a] + layers).min(self.dims[a] - 1));
+        let ((x0, x1), (y0, y1), (z0, z1)) = (range(0), range(1), range(2));
+        for cz in z0..=z1 {
+            for cy in y0..=y1 {
+                let row = self.linear([0, cy, cz]);
+                f(self.start[row + x0], self.start[row + x1 + 1]);
+            }
+        }
     }
 
     /// Visits the slots of the cubes in the inclusive ranges; x-adjacent

@@ -18,6 +18,7 @@
 use crate::bubbles::{Bubbles, Motion, BUBBLES_PER_TASK};
 use crate::hash::SpatialHash;
 use crate::maths;
+use crate::simd::{F32x4, I32x4, IOTA};
 use crate::view::{ATTACHED, FREE};
 
 /// How touching pairs are found.
@@ -32,17 +33,34 @@ pub enum MergeMethod {
 
 /// Bubbles up to this multiple of the mean radius are "small" and set the
 /// hash's cube size; the few larger ones search more cubes instead.
-const SMALL_RADIUS_FACTOR: f32 = 2.0;
+const SMALL_RADIUS_FACTOR: f32 = 1.5;
 
-/// The radius that separates small from large bubbles: the largest radius
-/// not above [`SMALL_RADIUS_FACTOR`] × the mean (0 when empty).
-fn cut_radius(b: &Bubbles) -> f32 {
-    if b.is_empty() {
-        return 0.0;
+/// What the hash needs to know of the bubbles: r_cut, the radius that
+/// separates small from large bubbles (the largest radius not above
+/// [`SMALL_RADIUS_FACTOR`] × the mean, 0 when empty), the largest radius
+/// r_max \[m\] and the extent of the centres (largest x, y, z \[m\]).
+struct Extents {
+    r_cut: f32,
+    r_max: f32,
+    extent: [f32; 3],
+}
+
+impl Extents {
+    /// Two passes: sums and maxima together, then r_cut.
+    fn of(b: &Bubbles) -> Extents {
+        if b.is_empty() {
+            return Extents { r_cut: 0.0, r_max: 0.0, extent: [0.0; 3] };
+        }
+        let (mut sum, mut r_max, mut extent) = (0.0f64, 0.0f32, [0.0f32; 3]);
+        for (((&x, &y), &z), &r) in b.x.iter().zip(&b.y).zip(&b.z).zip(&b.radius) {
+            sum += r as f64;
+            r_max = r_max.max(r);
+            extent = [extent[0].max(x), extent[1].max(y), extent[2].max(z)];
+        }
+        let limit = SMALL_RADIUS_FACTOR * (sum / b.len() as f64) as f32;
+        let r_cut = b.radius.iter().copied().filter(|&r| r <= limit).fold(0.0, f32::max);
+        Extents { r_cut, r_max, extent }
     }
-    let mean = b.radius.iter().map(|&r| r as f64).sum::<f64>() / b.len() as f64;
-    let limit = SMALL_RADIUS_FACTOR * mean as f32;
-    b.radius.iter().copied().filter(|&r| r <= limit).fold(0.0, f32::max)
 }
 
 /// Calls `f(t)` for every slot t that touches slot s and whose pair slot s
@@ -77,31 +95,87 @@ fn owned_pairs(
     }
 }
 
-/// Whether small slot s owns a touching pair: [`owned_pairs`]'s small case
-/// without branches in the candidate loop (the tests are combined with `&`,
-/// since most candidates fail them unpredictably).
+/// Whether small slot s owns a touching pair: [`owned_pairs`]'s small case,
+/// four candidates per vector and no branch on their tests (most fail them
+/// unpredictably). Each lane is the scalar test exactly.
 #[inline]
 fn owns_small_pair(hash: &SpatialHash, r_cut: f32, s: usize) -> bool {
-    let [xs, ys, zs, rs] = hash.columns();
-    let (p, r) = ([xs[s], ys[s], zs[s]], rs[s]);
-    let (runs, count) = hash.near_runs(s);
-    let mut hit = false;
-    for &(a, b) in &runs[..count] {
-        let (a, b) = (a as usize, b as usize);
-        for (t, (((&x, &y), &z), &rt)) in
-            (a..b).zip(xs[a..b].iter().zip(&ys[a..b]).zip(&zs[a..b]).zip(&rs[a..b]))
-        {
-            let (dx, dy, dz) = (p[0] - x, p[1] - y, p[2] - z);
-            let rr = r + rt;
-            hit |= (t > s) & (rt <= r_cut) & (dx * dx + dy * dy + dz * dz <= rr * rr);
+    let probe = Probe::new(hash, r_cut, s);
+    let mut hit = I32x4::splat(0);
+    // One vector per run whatever its length (most runs hold a slot or
+    // two), then one per further four slots; a run seen twice at the
+    // border changes nothing.
+    for (a, b) in hash.near_runs_repeating(s) {
+        let (end, mut t) = (I32x4::splat(b as i32), a as usize);
+        loop {
+            let (idx, rt, touch) = probe.touching(hash, t);
+            let owned = idx.gt(probe.me).and(end.gt(idx)).and(rt.le(probe.cut));
+            hit = hit.or(owned.and(touch));
+            t += 4;
+            if t >= b as usize {
+                break;
+            }
         }
     }
-    hit
+    hit.any()
 }
 
-/// Largest value of a column (0 when empty).
-fn max_of(v: &[f32]) -> f32 {
-    v.iter().copied().fold(0.0, f32::max)
+/// Whether large slot s owns a touching pair: [`owned_pairs`]'s large case
+/// in vectors of four candidates, as [`owns_small_pair`].
+#[inline]
+fn owns_large_pair(hash: &SpatialHash, r_cut: f32, r_max: f32, s: usize) -> bool {
+    let probe = Probe::new(hash, r_cut, s);
+    let layers = ((hash.slot(s).1 + r_max) / hash.cell()) as usize + 1;
+    let mut hit = I32x4::splat(0);
+    hash.runs_within(s, layers, |a, b| {
+        let end = I32x4::splat(b as i32);
+        let mut t = a as usize;
+        while t < b as usize {
+            let (idx, rt, touch) = probe.touching(hash, t);
+            let other = idx.gt(probe.me).or(probe.me.gt(idx));
+            let owned = other.and(end.gt(idx)).and(rt.le(probe.cut).or(idx.gt(probe.me)));
+            hit = hit.or(owned.and(touch));
+            t += 4;
+        }
+    });
+    hit.any()
+}
+
+/// Slot s's position, radius and index in every lane, for testing
+/// candidates four at a time.
+struct Probe {
+    p: [F32x4; 3],
+    r: F32x4,
+    cut: F32x4,
+    me: I32x4,
+}
+
+impl Probe {
+    #[inline(always)]
+    fn new(hash: &SpatialHash, r_cut: f32, s: usize) -> Probe {
+        let (p, r) = hash.slot(s);
+        Probe {
+            p: p.map(F32x4::splat),
+            r: F32x4::splat(r),
+            cut: F32x4::splat(r_cut),
+            me: I32x4::splat(s as i32),
+        }
+    }
+
+    /// Slots t..t + 4 (the hash's guard slots make the load safe at the
+    /// end): their indices, radii and whether each touches s, with the
+    /// arithmetic of [`touching`].
+    #[inline(always)]
+    fn touching(&self, hash: &SpatialHash, t: usize) -> (I32x4, F32x4, I32x4) {
+        let [xs, ys, zs, rs] = hash.columns();
+        let (x, y, z, rt) =
+            (F32x4::load(&xs[t..]), F32x4::load(&ys[t..]), F32x4::load(&zs[t..]), F32x4::load(&rs[t..]));
+        let idx = I32x4::splat(t as i32).add(I32x4::from_array(IOTA));
+        let (dx, dy, dz) = (self.p[0].sub(x), self.p[1].sub(y), self.p[2].sub(z));
+        let rr = self.r.add(rt);
+        let d2 = dx.mul(dx).add(dy.mul(dy)).add(dz.mul(dz));
+        (idx, rt, d2.le(rr.mul(rr)))
+    }
 }
 
 /// Cube side as a multiple of r_cut: a little over 4, so that two small
@@ -124,7 +198,35 @@ pub struct Merger {
     parent: Vec<u32>,
     /// (root id, id, index) of every bubble in some pair.
     members: Vec<(u32, u32, u32)>,
+    /// Scratch columns for [`Merger::sort_storage`].
+    scratch: Scratch,
 }
+
+/// One spare column per element type, swapped with the bubble columns as
+/// they are reordered (so no step allocates once they have grown).
+#[derive(Clone, Debug, Default)]
+struct Scratch {
+    f: Vec<f32>,
+    u: Vec<u32>,
+    b: Vec<u8>,
+}
+
+/// Reorders `v` into `order` (`v'[k] = v[order[k]]`), through `scratch`, in
+/// parallel chunks.
+fn gather<T: Copy + Default + Send + Sync>(v: &mut Vec<T>, order: &[u32], scratch: &mut Vec<T>) {
+    scratch.clear();
+    scratch.resize(order.len(), T::default());
+    let src = &v[..];
+    crate::par::for_chunks_mut(scratch, GATHER_CHUNK, |c, out| {
+        for (o, &i) in out.iter_mut().zip(&order[c * GATHER_CHUNK..]) {
+            *o = src[i as usize];
+        }
+    });
+    std::mem::swap(v, scratch);
+}
+
+/// Bubbles per parallel task of [`gather`].
+const GATHER_CHUNK: usize = 16_384;
 
 /// Whether bubbles i and j touch: |p_i − p_j| ≤ r_i + r_j.
 #[inline]
@@ -137,6 +239,45 @@ pub fn touching(b: &Bubbles, i: usize, j: usize) -> bool {
 }
 
 impl Merger {
+    /// Builds the spatial hash over `b` with cubes over 4 r_cut (see
+    /// [`Extents`]); returns r_cut and r_max.
+    fn build_hash(&mut self, b: &Bubbles) -> (f32, f32) {
+        let e = Extents::of(b);
+        // Small pairs touch within r_i + r_j ≤ 2 r_cut, under half a cube
+        // (with a margin for rounding at the half-cube test).
+        let cell = (CELL_PER_R_CUT * e.r_cut).max(MIN_CELL);
+        let extent = e.extent.map(|v| v.max(MIN_CELL));
+        self.hash.build(&b.x, &b.y, &b.z, &b.radius, extent, cell);
+        (e.r_cut, e.r_max)
+    }
+
+    /// Reorders the bubble storage into the spatial hash's slot order (by
+    /// cube, x fastest, then in storage order), so that the next steps'
+    /// index builds and neighbour searches read memory nearly in order
+    /// instead of at random: bubbles move a fraction of a cube per step,
+    /// and the order stays close to sorted for many steps. Results do not
+    /// depend on the storage order except through the order of pops (and so
+    /// of new waves) and of float sums over bubbles; the reorder itself is
+    /// deterministic. Every bubble must be alive (`kill` all 0).
+    pub fn sort_storage(&mut self, b: &mut Bubbles) {
+        debug_assert!(b.kill.iter().all(|&k| k == 0), "sort_storage between compactions only");
+        if b.len() < 2 {
+            return;
+        }
+        self.build_hash(b);
+        let order = self.hash.order();
+        let sc = &mut self.scratch;
+        for col in [&mut b.x, &mut b.y, &mut b.z, &mut b.vx, &mut b.vy, &mut b.vz] {
+            gather(col, order, &mut sc.f);
+        }
+        for col in [&mut b.radius, &mut b.cbrt_size, &mut b.temp, &mut b.age] {
+            gather(col, order, &mut sc.f);
+        }
+        gather(&mut b.size, order, &mut sc.u);
+        gather(&mut b.id, order, &mut sc.u);
+        gather(&mut b.phase, order, &mut sc.b);
+    }
+
     /// Finds all touching pairs (i < j), sorted, with `method`.
     pub fn find_pairs(&mut self, b: &Bubbles, method: MergeMethod) -> &[(u32, u32)] {
         self.pairs.clear();
@@ -152,13 +293,7 @@ impl Merger {
                 }
             }
             MergeMethod::Hash => {
-                let r_cut = cut_radius(b);
-                let r_max = b.max_radius();
-                // Small pairs touch within r_i + r_j ≤ 2 r_cut, under half a
-                // cube (with a margin for rounding at the half-cube test).
-                let cell = (CELL_PER_R_CUT * r_cut).max(MIN_CELL);
-                let extent = [max_of(&b.x), max_of(&b.y), max_of(&b.z)].map(|e| e.max(MIN_CELL));
-                self.hash.build(&b.x, &b.y, &b.z, &b.radius, extent, cell);
+                let (r_cut, r_max) = self.build_hash(b);
                 self.flags.clear();
                 self.flags.resize(n, 0);
                 let hash = &self.hash;
@@ -170,7 +305,7 @@ impl Merger {
                         *f = if hash.slot(s).1 <= r_cut {
                             owns_small_pair(hash, r_cut, s)
                         } else {
-                            owned_pairs(hash, r_cut, r_max, s, |_| true)
+                            owns_large_pair(hash, r_cut, r_max, s)
                         } as u8;
                     }
                 });

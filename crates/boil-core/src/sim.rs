@@ -22,6 +22,13 @@ use crate::scene::{Scene, SceneError};
 use crate::stats::{Phase, StepStats, Stopwatch, Totals};
 use crate::surface::{self, Grid};
 use crate::view::{BubblesView, FloorView, SurfaceView, WavesView, ATTACHED, FREE};
+
+/// Steps between reorders of the bubble storage into spatial order
+/// ([`Merger::sort_storage`]): at 1/60 s steps a bubble rising at
+/// 0.3 m/s crosses a few hash cubes in this time, so the order stays close
+/// to sorted, and the reorder (a gather of every column) costs a fraction
+/// of one step when spread over them.
+pub const SORT_EVERY: u64 = 30;
 pub use crate::waves::WaveMethod;
 use crate::waves::{self, Waves};
 
@@ -314,7 +321,10 @@ impl Simulation {
         self.totals.skipped_generations += st.skipped as u64;
         st.phase_seconds[Phase::Floor as usize] = clock.lap();
 
-        // 2. Merge (§3.2.2).
+        // 2. Merge (§3.2.2), on storage kept close to spatial order.
+        if self.totals.steps % SORT_EVERY == 0 {
+            self.merger.sort_storage(&mut self.bubbles);
+        }
         st.merges = self.merger.merge(&mut self.bubbles, &m, self.scene.bubbles.k_merge, self.methods.merge);
         self.totals.merges += st.merges as u64;
         st.phase_seconds[Phase::Merge as usize] = clock.lap();

@@ -107,6 +107,12 @@ mod imp {
             // SAFETY: SSE2 is part of the x86-64 baseline.
             I32x4(unsafe { _mm_castps_si128(_mm_cmplt_ps(self.0, o.0)) })
         }
+        /// `self <= o` per lane (false where either is NaN).
+        #[inline(always)]
+        pub(crate) fn le(self, o: Self) -> I32x4 {
+            // SAFETY: SSE2 is part of the x86-64 baseline.
+            I32x4(unsafe { _mm_castps_si128(_mm_cmple_ps(self.0, o.0)) })
+        }
         /// The lanes where `m` is set, +0.0 elsewhere.
         #[inline(always)]
         pub(crate) fn and(self, m: I32x4) -> Self {
@@ -167,6 +173,17 @@ mod imp {
         pub(crate) fn and(self, o: Self) -> Self {
             // SAFETY: SSE2 is part of the x86-64 baseline.
             I32x4(unsafe { _mm_and_si128(self.0, o.0) })
+        }
+        #[inline(always)]
+        pub(crate) fn or(self, o: Self) -> Self {
+            // SAFETY: SSE2 is part of the x86-64 baseline.
+            I32x4(unsafe { _mm_or_si128(self.0, o.0) })
+        }
+        /// Whether any lane has its sign bit set (any lane of a mask).
+        #[inline(always)]
+        pub(crate) fn any(self) -> bool {
+            // SAFETY: SSE2 is part of the x86-64 baseline.
+            unsafe { _mm_movemask_ps(_mm_castsi128_ps(self.0)) != 0 }
         }
         /// `!self & o`.
         #[inline(always)]
@@ -244,6 +261,11 @@ mod imp {
         pub(crate) fn lt(self, o: Self) -> I32x4 {
             I32x4(f32x4_lt(self.0, o.0))
         }
+        /// `self <= o` per lane (false where either is NaN).
+        #[inline(always)]
+        pub(crate) fn le(self, o: Self) -> I32x4 {
+            I32x4(f32x4_le(self.0, o.0))
+        }
         /// The lanes where `m` is set, +0.0 elsewhere.
         #[inline(always)]
         pub(crate) fn and(self, m: I32x4) -> Self {
@@ -295,6 +317,15 @@ mod imp {
         #[inline(always)]
         pub(crate) fn and(self, o: Self) -> Self {
             I32x4(v128_and(self.0, o.0))
+        }
+        #[inline(always)]
+        pub(crate) fn or(self, o: Self) -> Self {
+            I32x4(v128_or(self.0, o.0))
+        }
+        /// Whether any lane has its sign bit set (any lane of a mask).
+        #[inline(always)]
+        pub(crate) fn any(self) -> bool {
+            i32x4_bitmask(self.0) != 0
         }
         /// `!self & o`.
         #[inline(always)]
@@ -370,6 +401,12 @@ mod imp {
             let (a, b) = (self.0, o.0);
             I32x4([0, 1, 2, 3].map(|l| -((a[l] < b[l]) as i32)))
         }
+        /// `self <= o` per lane (false where either is NaN).
+        #[inline(always)]
+        pub(crate) fn le(self, o: Self) -> I32x4 {
+            let (a, b) = (self.0, o.0);
+            I32x4([0, 1, 2, 3].map(|l| -((a[l] <= b[l]) as i32)))
+        }
         /// The lanes where `m` is set, +0.0 elsewhere.
         #[inline(always)]
         pub(crate) fn and(self, m: I32x4) -> Self {
@@ -420,6 +457,15 @@ mod imp {
         pub(crate) fn and(self, o: Self) -> Self {
             I32x4(imap2(self.0, o.0, |a, b| a & b))
         }
+        #[inline(always)]
+        pub(crate) fn or(self, o: Self) -> Self {
+            I32x4(imap2(self.0, o.0, |a, b| a | b))
+        }
+        /// Whether any lane has its sign bit set (any lane of a mask).
+        #[inline(always)]
+        pub(crate) fn any(self) -> bool {
+            self.0.iter().any(|&v| v < 0)
+        }
         /// `!self & o`.
         #[inline(always)]
         pub(crate) fn and_not(self, o: Self) -> Self {
@@ -449,6 +495,7 @@ mod tests {
             assert_eq!(bits(va.mul(vb))[l], (a[l] * b[l]).to_bits());
             assert_eq!(bits(va.sqrt())[l], a[l].sqrt().to_bits());
             assert_eq!(va.lt(vb).to_array()[l], -((a[l] < b[l]) as i32));
+            assert_eq!(va.le(vb).to_array()[l], -((a[l] <= b[l]) as i32));
         }
         let m = va.lt(vb);
         assert_eq!(bits(va.and(m)), [0, (-0.0f32).to_bits(), 0, 0]);
@@ -461,6 +508,10 @@ mod tests {
         assert_eq!(i.gt(I32x4::splat(0)).to_array(), [0, 0, -1, -1]);
         assert_eq!(i.gt(I32x4::splat(0)).and_not(I32x4::splat(9)).to_array(), [9, 9, 0, 0]);
         assert_eq!(i.and(I32x4::splat(4)).to_array(), [4, 0, 4, 0]);
+        assert_eq!(i.or(I32x4::splat(2)).to_array(), [-1, 2, 7, (1 << 20) | 2]);
+        assert!(!I32x4::splat(0).any() && !I32x4::splat(i32::MAX).any());
+        assert!(I32x4::from_array([0, 0, -1, 0]).any() && i.any());
+        assert!(F32x4::splat(1.0).le(F32x4::splat(1.0)).to_array().iter().all(|&m| m == -1));
         assert_eq!(i.to_f32().to_array(), [-3.0, 0.0, 5.0, (1 << 20) as f32]);
         assert_eq!(i.sub(I32x4::splat(2)).to_array(), [-5, -2, 3, (1 << 20) - 2]);
         assert_eq!(va.to_bits().to_array(), a.map(|v| v.to_bits() as i32));
