@@ -150,7 +150,7 @@ struct Ring {
 /// (image) centre, given the squared z offset `ddz2` \[m²\]: the one per-node
 /// formula of both methods, so they agree bit for bit. With
 /// `u = (d − R) / w`, a node is on the ring when `u² < 1`; a node off it is
-/// left exactly as it was (no `+ 0.0`, which would turn −0 into +0).
+/// left as it was.
 ///
 /// PAPER: §4.1 EW_k = h sin(π (r − h − d_c) / w).
 /// DEVIATION: h sin(π (d − R) / w) on |d − R| < w only, because the printed
@@ -175,7 +175,10 @@ fn ring_add(o: f32, ddx: f32, ddz2: f32, ring: &Ring) -> f32 {
 ///
 /// Images are those of [`crate::reflect::images`]; every node sums its
 /// terms in wave order, then image order, with either `method`, on any
-/// thread count, so the two methods give the same bits. The grid is split
+/// thread count, so the two methods give the same bits, provided no entry
+/// of `out` is −0.0 (the fast path adds +0.0 to some nodes off the rings,
+/// which is the identity for every other value; a field that starts at
+/// +0.0 and only ever has terms added never holds −0.0). The grid is split
 /// into bands of rows, each evaluated (in parallel) over all waves.
 ///
 /// PAPER: §4.1 Effect_waves = Σ_k EW_k, with the reflection "as if there are
@@ -487,8 +490,8 @@ impl Row {
     /// its lanes outside `s..e` masked off.
     ///
     /// Per lane this is [`ring_add`] exactly: the same operations, and
-    /// "off" added as −0.0, which is `o` bit for bit for every `o` (±0
-    /// included), so the block is one vector per step.
+    /// "off" added as +0.0, which is `o` bit for bit for every `o` but −0
+    /// (see [`accumulate`]), so the block is one vector per step.
     #[inline(always)]
     fn block(&self, row: &mut [f32], s: i32, e: i32, ring: &RingLanes) {
         let f = s.min((row.len() - L) as i32);
@@ -505,7 +508,7 @@ impl Row {
         // sin_pi_scaled: u (1 − u²) p(u²).
         let term = u.mul(F32x4::splat(1.0).sub(u2)).mul(poly);
         let cell = &mut row[f as usize..];
-        F32x4::load(cell).add(term.select(on, F32x4::splat(-0.0))).store(cell);
+        F32x4::load(cell).add(term.and(on)).store(cell);
     }
 }
 

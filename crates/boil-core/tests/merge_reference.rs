@@ -80,6 +80,33 @@ proptest! {
         }
         prop_assert_eq!(merged(b, &m, MergeMethod::Hash), merged(p, &m, MergeMethod::Hash));
     }
+
+    #[test]
+    fn sorting_the_storage_keeps_every_bubble_and_orders_it_by_cube(
+        seed in any::<u64>(),
+        n in 2usize..400,
+        spread in 0.005f32..0.3,
+    ) {
+        let (b, m) = cloud(seed, n, spread);
+        let mut sorted = b.clone();
+        let mut merger = Merger::default();
+        merger.sort_storage(&mut sorted);
+        // The same bubbles, every attribute with it...
+        let mut cbrt_before: Vec<(u32, u32)> = (0..n).map(|i| (b.id[i], b.cbrt_size[i].to_bits())).collect();
+        let mut cbrt_after: Vec<(u32, u32)> =
+            (0..n).map(|i| (sorted.id[i], sorted.cbrt_size[i].to_bits())).collect();
+        cbrt_before.sort();
+        cbrt_after.sort();
+        prop_assert_eq!(cbrt_before, cbrt_after);
+        prop_assert_eq!(by_id(&b), by_id(&sorted));
+        // ...stored so that the next index build is the identity, and a
+        // second sort changes nothing.
+        let mut again = sorted.clone();
+        merger.sort_storage(&mut again);
+        prop_assert_eq!(&again.id, &sorted.id);
+        // Merging the sorted storage gives the same bubbles.
+        prop_assert_eq!(merged(b, &m, MergeMethod::Hash), merged(sorted, &m, MergeMethod::Hash));
+    }
 }
 
 #[test]
