@@ -228,41 +228,6 @@ fn ring_of(w: &Waves, k: usize) -> Ring {
     Ring { w: wd, inv_w: 1.0 / wd, r: w.radius[k], p: sin_pi_coefficients(w.height[k]) }
 }
 
-/// The fast path: rows `iz0..` of `band`; per wave, per image whose
-/// padded disk reaches the container, only the rows that the annulus
-/// `[R − w, R + w]` (padded by [`RANGE_PAD`]) reaches, and in each row only
-/// the outer chord minus the inner chord. Every node that the per-node test
-/// can accept is visited exactly once; the others visited are left
-/// unchanged by it.
-///
-/// Compiled for AVX2 where the CPU has it (VEX encoding, 256-bit pairs),
-/// else for the baseline (SSE, wasm SIMD128); both give the same bits,
-/// every lane being [`ring_add`].
-fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: `annulus_band_avx2` needs nothing but AVX2, and the
-            // running CPU has it (checked just above).
-            unsafe { annulus_band_avx2(w, c, order, grid, iz0, band) };
-            return;
-        }
-    }
-    annulus_lanes(w, c, order, grid, iz0, band);
-}
-
-/// [`annulus_lanes`] compiled for AVX2. FMA stays off, so every product and
-/// sum is rounded on its own, exactly as in [`ring_add`].
-///
-/// # Safety
-///
-/// The running CPU must support AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn annulus_band_avx2(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
-    annulus_lanes(w, c, order, grid, iz0, band);
-}
-
 /// Nodes per block: one vector of [`F32x4`].
 const L: usize = 4;
 
@@ -281,14 +246,25 @@ impl RingLanes {
     }
 }
 
-/// [`annulus_band`]. Loops run wave, image row `j`, image column `i`, grid
-/// row, so every node sums its terms in wave order, then image order. The
-/// chords of four grid rows are found at once ([`chords_x4`]); each row
-/// then gets one block for its left chord and one for its right, whatever
-/// their lengths (a ring is typically a few nodes thick), and a further
-/// block per [`L`] nodes of a longer chord.
-#[inline(always)]
-fn annulus_lanes(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
+/// The fast path: rows `iz0..` of `band`; per wave, per image whose
+/// padded disk reaches the grid, only the rows that the annulus
+/// `[R − w, R + w]` (padded by [`RANGE_PAD`]) reaches within the grid's x
+/// range, less the rows its hole covers from end to end, and in each row
+/// only the outer chord minus the inner chord (only the chord on the
+/// grid's side for an image beyond a wall). Every node that the per-node
+/// test can accept is visited exactly once; the others visited are left
+/// unchanged by it.
+///
+/// Loops run wave, image row `j`, image column `i`, grid row, so every node
+/// sums its terms in wave order, then image order. The chords of four grid
+/// rows are found at once ([`chords_x4`]); each row then gets one block for
+/// its left chord and one for its right, whatever their lengths (a ring is
+/// typically a few nodes thick), and a further block per [`L`] nodes of a
+/// longer chord. Written once against [`F32x4`] (SSE2 natively, SIMD128 in
+/// wasm), so every build runs the same vector code and gives the same bits,
+/// every lane being [`ring_add`]. (An AVX2 build of the same code measured
+/// no faster on the development machine, so there is none.)
+fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
     let n = order as i32;
     let nx = grid.nx;
     let iz1 = iz0 + band.len() / nx;
