@@ -26,7 +26,8 @@ pub struct FloorIndex {
     dz: f32,
     start: Vec<u32>,
     entries: Vec<u32>,
-    cell: Vec<u32>,
+    /// (bubble index, floor cell) of every attached bubble.
+    cell: Vec<(u32, u32)>,
     /// Cells to search on each side of a point's cell: enough to reach the
     /// largest attached bubble's footprint.
     layers: usize,
@@ -40,22 +41,18 @@ impl FloorIndex {
         self.start.clear();
         self.start.resize(nx * nz + 1, 0);
         self.cell.clear();
-        let (mut r_max, mut any) = (0.0f32, false);
+        let mut r_max = 0.0f32;
         for i in 0..b.len() {
-            let attached = b.phase[i] == ATTACHED;
-            if attached {
+            if b.phase[i] == ATTACHED {
                 r_max = r_max.max(b.radius[i]);
-                any = true;
-            }
-            let c = if attached { self.cell_of(b.x[i], b.z[i]) as u32 } else { u32::MAX };
-            self.cell.push(c);
-            if c != u32::MAX {
-                self.start[c as usize] += 1;
+                let c = self.cell_of(b.x[i], b.z[i]);
+                self.cell.push((i as u32, c as u32));
+                self.start[c] += 1;
             }
         }
         // A footprint of radius r around a centre in cell c reaches at most
         // ⌊r / cell⌋ + 1 cells away.
-        self.layers = if any { (r_max / dx.min(dz)) as usize + 1 } else { 0 };
+        self.layers = if self.cell.is_empty() { 0 } else { (r_max / dx.min(dz)) as usize + 1 };
         let mut sum = 0;
         for s in self.start.iter_mut() {
             sum += *s;
@@ -63,12 +60,9 @@ impl FloorIndex {
         }
         self.entries.clear();
         self.entries.resize(sum as usize, 0);
-        for i in (0..b.len()).rev() {
-            let c = self.cell[i];
-            if c != u32::MAX {
-                self.start[c as usize] -= 1;
-                self.entries[self.start[c as usize] as usize] = i as u32;
-            }
+        for &(i, c) in self.cell.iter().rev() {
+            self.start[c as usize] -= 1;
+            self.entries[self.start[c as usize] as usize] = i;
         }
     }
 

@@ -66,6 +66,7 @@ pub struct Simulation {
     floor: FloorGrid,
     bubbles: Bubbles,
     merger: Merger,
+    bumps: surface::Bumps,
     floor_index: FloorIndex,
     gen_ok: Vec<u8>,
     waves: Waves,
@@ -104,6 +105,7 @@ impl Simulation {
             floor,
             bubbles: Bubbles::with_capacity(scene.bubbles.cap as usize),
             merger: Merger::default(),
+            bumps: surface::Bumps::default(),
             floor_index: FloorIndex::default(),
             gen_ok: Vec::new(),
             waves: Waves::default(),
@@ -383,6 +385,7 @@ impl Simulation {
             self.scene.container.water_depth,
             &self.scene.surface,
             &self.grid,
+            &mut self.bumps,
             &mut self.heights,
         );
         st.phase_seconds[Phase::Bumps as usize] = clock.lap();

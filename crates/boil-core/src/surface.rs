@@ -123,6 +123,14 @@ struct Bump {
     inv_rho2: f32,
 }
 
+/// The bumps of one step, found once and shared by every band of rows:
+/// reusable storage for [`accumulate_bubbles`], so no step allocates once
+/// it has grown.
+#[derive(Clone, Debug, Default)]
+pub struct Bumps {
+    list: Vec<Bump>,
+}
+
 /// The bump of bubble `k`, or `None` when it is attached, deeper than th,
 /// or flat.
 ///
@@ -179,20 +187,28 @@ fn bump_at(e: &Bump, d2: f32) -> Option<f32> {
 /// describes ("increases the height of the fluid surface grids above it",
 /// "linearly increases when it approaches the surface"); see
 /// docs/model.md#bubble-bump.
-pub fn accumulate_bubbles(b: &BubblesView<'_>, h_c: f32, p: &Surface, grid: &Grid, out: &mut [f32]) {
+pub fn accumulate_bubbles(
+    b: &BubblesView<'_>,
+    h_c: f32,
+    p: &Surface,
+    grid: &Grid,
+    bumps: &mut Bumps,
+    out: &mut [f32],
+) {
     assert_eq!(out.len(), grid.len(), "surface field size");
+    bumps.list.clear();
     if b.is_empty() || grid.is_empty() {
         return;
     }
+    // One pass over the bubbles, in storage order; most are deeper than th.
+    bumps.list.extend((0..b.len()).filter_map(|k| bump(b, k, h_c, p)));
+    let list = &bumps.list;
     let (inv_dx, inv_dz) = (1.0 / grid.dx, 1.0 / grid.dz);
     let rows = band_rows(grid.nz);
     par::for_chunks_mut(out, rows * grid.nx, |band, chunk| {
         let iz0 = band * rows;
         let iz1 = iz0 + chunk.len() / grid.nx;
-        for k in 0..b.len() {
-            let Some(e) = bump(b, k, h_c, p) else {
-                continue;
-            };
+        for e in list {
             let half = e.rho + RANGE_PAD * (e.x.abs() + e.z.abs() + e.rho);
             let (z_lo, z_hi) = node_range(e.z, half, inv_dz, grid.nz);
             for iz in z_lo.max(iz0)..z_hi.min(iz1) {
@@ -206,7 +222,7 @@ pub fn accumulate_bubbles(b: &BubblesView<'_>, h_c: f32, p: &Surface, grid: &Gri
                 let row = &mut chunk[(iz - iz0) * grid.nx..][..grid.nx];
                 for (ix, o) in row.iter_mut().enumerate().take(x_hi).skip(x_lo) {
                     let ddx = grid.node_x(ix) - e.x;
-                    if let Some(v) = bump_at(&e, ddx * ddx + ddz2) {
+                    if let Some(v) = bump_at(e, ddx * ddx + ddz2) {
                         *o += v;
                     }
                 }
@@ -305,7 +321,7 @@ mod tests {
         let (x, z) = (grid.node_x(40), grid.node_z(40));
         cols.push(x, c.water_depth, z, 0.004, FREE);
         let mut out = vec![0.0; grid.len()];
-        accumulate_bubbles(&cols.view(), c.water_depth, &p, &grid, &mut out);
+        accumulate_bubbles(&cols.view(), c.water_depth, &p, &grid, &mut Bumps::default(), &mut out);
         let peak = out[40 * 80 + 40];
         assert!((peak - p.bump_height * 0.004).abs() < 1e-9, "peak {peak}");
         // Zero at and beyond ρ = 2.5 r = 1 cm = 3.33 nodes.
@@ -324,7 +340,7 @@ mod tests {
             let mut cols = Cols::default();
             cols.push(x, c.water_depth - depth, z, 0.003, FREE);
             let mut out = vec![0.0; grid.len()];
-            accumulate_bubbles(&cols.view(), c.water_depth, &p, &grid, &mut out);
+            accumulate_bubbles(&cols.view(), c.water_depth, &p, &grid, &mut Bumps::default(), &mut out);
             out[20 * 80 + 10]
         };
         let full = p.bump_height * 0.003;
@@ -343,12 +359,12 @@ mod tests {
         let mut cols = Cols::default();
         cols.push(0.1, c.water_depth, 0.1, 0.004, ATTACHED);
         let mut out = vec![0.0; grid.len()];
-        accumulate_bubbles(&cols.view(), c.water_depth, &params(), &grid, &mut out);
+        accumulate_bubbles(&cols.view(), c.water_depth, &params(), &grid, &mut Bumps::default(), &mut out);
         assert!(out.iter().all(|v| *v == 0.0));
         let mut cols = Cols::default();
         cols.push(0.1, c.water_depth, 0.1, 0.004, FREE);
         let p = Surface { th: 0.0, ..params() };
-        accumulate_bubbles(&cols.view(), c.water_depth, &p, &grid, &mut out);
+        accumulate_bubbles(&cols.view(), c.water_depth, &p, &grid, &mut Bumps::default(), &mut out);
         assert!(out.iter().all(|v| *v == 0.0));
     }
 
@@ -386,7 +402,7 @@ mod tests {
             }
             let mut fast = vec![0.0; grid.len()];
             let mut slow = vec![0.0; grid.len()];
-            accumulate_bubbles(&cols.view(), c.water_depth, &p, &grid, &mut fast);
+            accumulate_bubbles(&cols.view(), c.water_depth, &p, &grid, &mut Bumps::default(), &mut fast);
             every_node(&cols.view(), c.water_depth, &p, &grid, &mut slow);
             for (k, (a, b)) in fast.iter().zip(&slow).enumerate() {
                 prop_assert_eq!(a.to_bits(), b.to_bits(), "node {}", k);
