@@ -192,21 +192,34 @@ impl SpatialHash {
         (c[2] * self.dims[1] + c[1]) * self.dims[0] + c[0]
     }
 
+    /// The inclusive cube ranges along x, y, z of the 2 × 2 × 2 cubes nearest
+    /// to slot s's point: its cube and the neighbour on the side of the
+    /// point, clamped to the grid; computed without branches (the half-cube
+    /// bits are random).
+    #[inline(always)]
+    fn near_ranges(&self, s: usize) -> [(usize, usize); 3] {
+        let c = self.slot_cube[s].map(usize::from);
+        let h = self.frac_high[s];
+        [0, 1, 2].map(|a| {
+            let up = ((h >> a) & 1) as usize;
+            ((c[a] + up).saturating_sub(1), (c[a] + up).min(self.dims[a] - 1))
+        })
+    }
+
+    /// The inclusive cube ranges along x, y, z within `layers` of slot s's
+    /// cube, clamped to the grid.
+    #[inline(always)]
+    fn within_ranges(&self, s: usize, layers: usize) -> [(usize, usize); 3] {
+        let c = self.slot_cube[s].map(usize::from);
+        [0, 1, 2].map(|a| (c[a].saturating_sub(layers), (c[a] + layers).min(self.dims[a] - 1)))
+    }
+
     /// The slots of the 2 × 2 × 2 cubes nearest to slot s's point, as up to
     /// 4 runs `a..b` of x-adjacent cubes (the first `count` entries): a
     /// superset of the points within half a cube of it, each slot once.
     #[inline]
     pub fn near_runs(&self, s: usize) -> ([(u32, u32); 4], usize) {
-        let c = self.slot_cube[s].map(usize::from);
-        let h = self.frac_high[s];
-        // The cube and its neighbour on the side of the point, clamped to
-        // the grid; computed without branches (the bits are random).
-        let range = |a: usize| {
-            let up = ((h >> a) & 1) as usize;
-            let lo = (c[a] + up).saturating_sub(1);
-            (lo, (c[a] + up).min(self.dims[a] - 1))
-        };
-        let ((x0, x1), (y0, y1), (z0, z1)) = (range(0), range(1), range(2));
+        let [(x0, x1), (y0, y1), (z0, z1)] = self.near_ranges(s);
         let mut runs = [(0, 0); 4];
         let mut count = 0;
         for cz in z0..=z1 {
@@ -225,13 +238,7 @@ impl SpatialHash {
     /// whose answer does not change when a slot is seen twice.
     #[inline(always)]
     pub fn near_runs_repeating(&self, s: usize) -> [(u32, u32); 4] {
-        let c = self.slot_cube[s].map(usize::from);
-        let h = self.frac_high[s];
-        let range = |a: usize| {
-            let up = ((h >> a) & 1) as usize;
-            ((c[a] + up).saturating_sub(1), (c[a] + up).min(self.dims[a] - 1))
-        };
-        let ((x0, x1), (y0, y1), (z0, z1)) = (range(0), range(1), range(2));
+        let [(x0, x1), (y0, y1), (z0, z1)] = self.near_ranges(s);
         let run = |cy: usize, cz: usize| {
             let row = self.linear([0, cy, cz]);
             (self.start[row + x0], self.start[row + x1 + 1])
@@ -257,9 +264,8 @@ impl SpatialHash {
     /// s's cube along each axis: every point closer than `layers` × cell.
     #[inline]
     pub fn any_within(&self, s: usize, layers: usize, mut f: impl FnMut(usize) -> bool) -> bool {
-        let c = self.slot_cube[s].map(usize::from);
-        let range = |a: usize| (c[a].saturating_sub(layers), (c[a] + layers).min(self.dims[a] - 1));
-        self.visit_box(range(0), range(1), range(2), &mut f)
+        let [x, y, z] = self.within_ranges(s, layers);
+        self.visit_box(x, y, z, &mut f)
     }
 
     /// Calls `f(a, b)` for every run `a..b` of slots of the cubes that
@@ -267,9 +273,7 @@ impl SpatialHash {
     /// cubes), each slot in one run.
     #[inline]
     pub fn runs_within(&self, s: usize, layers: usize, mut f: impl FnMut(u32, u32)) {
-        let c = self.slot_cube[s].map(usize::from);
-        let range = |a: usize| (c[a].saturating_sub(layers), (c[a] + layers).min(self.dims[a] - 1));
-        let ((x0, x1), (y0, y1), (z0, z1)) = (range(0), range(1), range(2));
+        let [(x0, x1), (y0, y1), (z0, z1)] = self.within_ranges(s, layers);
         for cz in z0..=z1 {
             for cy in y0..=y1 {
                 let row = self.linear([0, cy, cz]);

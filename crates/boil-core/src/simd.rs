@@ -6,8 +6,8 @@
 //! and `sqrt`), an exact comparison, a bit operation or an exact integer
 //! conversion, so a lane gives the same bits as the same scalar expression
 //! on every target; there is no fused multiply-add and no approximate
-//! reciprocal. The loops written with it are compiled with AVX2 (VEX
-//! encoding) where the caller enables that feature.
+//! reciprocal. Native x86-64 builds use the SSE2 baseline only, so one
+//! binary runs on every x86-64 CPU.
 
 #[cfg(target_arch = "x86_64")]
 use core::arch::x86_64 as arch;

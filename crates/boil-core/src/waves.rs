@@ -415,7 +415,6 @@ impl Image {
 /// mantissa bits (any `nx ≤ 2²²` the scene allows), after clamping to
 /// `[0, nx]`.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 fn chords_x4(iz: usize, r_hi: usize, cz: f32, cx: f32, ro2: f32, ri2: f32, grid: &Grid) -> [[i32; 4]; 4] {
     const MAGIC: f32 = 12_582_912.0;
     let zero = F32x4::splat(0.0);
