@@ -48,6 +48,7 @@ mod simd;
 pub mod stats;
 pub mod surface;
 pub mod view;
+mod wave_sum;
 pub mod waves;
 
 pub use scene::{HeatSource, Scene, SceneError};

@@ -82,3 +82,105 @@ pub(crate) fn threads() -> usize {
         1
     }
 }
+
+/// Runs `f(k, part)` over the consecutive parts `k = 0..parts` of `data`,
+/// part `k` being `data[end(k − 1)..end(k)]` (from 0 for `k = 0`; `end`
+/// must not decrease), in parallel when the `parallel` feature is on. For
+/// outputs of a different length per item, e.g. one table per wave.
+pub(crate) fn for_parts_mut<T, E, F>(data: &mut [T], parts: usize, end: E, f: F)
+where
+    T: Send,
+    E: Fn(usize) -> usize + Sync,
+    F: Fn(usize, &mut [T]) + Sync + Send,
+{
+    /// Runs parts `lo..hi` of `data` (which starts at part `lo`'s start
+    /// `start`) one after the other.
+    fn serial<T, E: Fn(usize) -> usize, F: Fn(usize, &mut [T])>(
+        mut data: &mut [T],
+        lo: usize,
+        hi: usize,
+        mut start: usize,
+        end: &E,
+        f: &F,
+    ) {
+        for k in lo..hi {
+            let (part, rest) = std::mem::take(&mut data).split_at_mut(end(k) - start);
+            f(k, part);
+            data = rest;
+            start = end(k);
+        }
+    }
+    let total = if parts == 0 { 0 } else { end(parts - 1) };
+    let data = &mut data[..total];
+    #[cfg(feature = "parallel")]
+    {
+        /// Splits parts `lo..hi` in halves down to `grain` parts per task.
+        #[allow(clippy::too_many_arguments)]
+        fn split<T: Send, E: Fn(usize) -> usize + Sync, F: Fn(usize, &mut [T]) + Sync>(
+            data: &mut [T],
+            lo: usize,
+            hi: usize,
+            start: usize,
+            grain: usize,
+            end: &E,
+            f: &F,
+        ) {
+            if hi - lo <= grain {
+                return serial(data, lo, hi, start, end, f);
+            }
+            let mid = lo + (hi - lo) / 2;
+            let cut = end(mid - 1);
+            let (a, b) = data.split_at_mut(cut - start);
+            rayon::join(|| split(a, lo, mid, start, grain, end, f), || split(b, mid, hi, cut, grain, end, f));
+        }
+        /// Tasks per worker thread, for load balance.
+        const TASKS_PER_THREAD: usize = 8;
+        let grain = parts.div_ceil(threads() * TASKS_PER_THREAD).max(1);
+        split(data, 0, parts, 0, grain, &end, &f);
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        serial(data, 0, parts, 0, &end, &f);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parts_cover_their_ranges_once_in_order() {
+        // Parts of lengths 0, 3, 0, 0, 5, 1, ... (some empty), on 1, 2 and
+        // 5 threads: every element is written by its own part only.
+        let lens: Vec<usize> = (0..97).map(|k| (k * 7 % 5) * (k % 3)).collect();
+        let ends: Vec<usize> = lens
+            .iter()
+            .scan(0, |e, l| {
+                *e += l;
+                Some(*e)
+            })
+            .collect();
+        let total = *ends.last().unwrap();
+        for threads in [1, 2, 5] {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            let mut data = vec![usize::MAX; total + 3];
+            pool.install(|| {
+                for_parts_mut(
+                    &mut data,
+                    lens.len(),
+                    |k| ends[k],
+                    |k, part| {
+                        assert_eq!(part.len(), lens[k], "part {k}");
+                        part.iter_mut().enumerate().for_each(|(i, d)| *d = k * 1000 + i);
+                    },
+                )
+            });
+            let mut want = Vec::new();
+            for (k, &l) in lens.iter().enumerate() {
+                want.extend((0..l).map(|i| k * 1000 + i));
+            }
+            assert_eq!(&data[..total], &want[..]);
+            assert!(data[total..].iter().all(|&d| d == usize::MAX), "past the last part");
+        }
+    }
+}

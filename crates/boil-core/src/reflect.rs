@@ -38,6 +38,27 @@ pub fn image_coord(c: f32, extent: f32, i: i32) -> f32 {
     }
 }
 
+/// [`image_coord`] on an integer lattice: index of image `i` of the point
+/// `m` on an axis `[0, extent]`, all in the same lattice units. Exact, so
+/// the images of a point on the lattice are on it too.
+///
+/// ```
+/// use boil_core::reflect::image_index;
+/// assert_eq!(image_index(3, 20, 0), 3);
+/// assert_eq!(image_index(3, 20, 1), 37); // mirrored across 20
+/// assert_eq!(image_index(3, 20, -1), -3); // mirrored across 0
+/// assert_eq!(image_index(3, 20, -2), -37);
+/// ```
+#[inline]
+pub fn image_index(m: i64, extent: i64, i: i32) -> i64 {
+    let i = i as i64;
+    if i % 2 == 0 {
+        m + i * extent
+    } else {
+        (i + 1) * extent - m
+    }
+}
+
 /// Number of images of reflection order `order`, the original included:
 /// `(2 order + 1)²`.
 pub fn image_count(order: u32) -> usize {
@@ -237,7 +258,7 @@ mod tests {
         let total: f32 = ext.iter().sum();
         assert_eq!(out.iter().sum::<f32>(), total);
     }
-    use crate::waves::{accumulate, shape, WaveMethod, Waves};
+    use crate::waves::{accumulate, half_node, shape, WaveMethod, Waves};
     use proptest::prelude::*;
 
     /// Waves of the given (x, z, size, age) in `c`, with their derived
@@ -260,7 +281,8 @@ mod tests {
 
     /// The paper's ghost cells, independently: every ring (no images) on the
     /// extended grid, in f64 node by node, folded back by
-    /// [`fold_ghost_cells`].
+    /// [`fold_ghost_cells`]. Rings are centred, as in the model, on the
+    /// half-node lattice ([`half_node`]).
     fn ghost_cells(w: &Waves, grid: &Grid, order: u32) -> Vec<f32> {
         let side = 2 * order as usize + 1;
         let (enx, enz) = (side * grid.nx, side * grid.nz);
@@ -272,7 +294,9 @@ mod tests {
                 let x = (ex as f64 - ox + 0.5) * grid.dx as f64;
                 let mut v = 0.0f64;
                 for k in 0..w.len() {
-                    let d = ((x - w.x[k] as f64).powi(2) + (z - w.z[k] as f64).powi(2)).sqrt();
+                    let cx = half_node(w.x[k], grid.dx) as f64 * 0.5 * grid.dx as f64;
+                    let cz = half_node(w.z[k], grid.dz) as f64 * 0.5 * grid.dz as f64;
+                    let d = ((x - cx).powi(2) + (z - cz).powi(2)).sqrt();
                     let t = d - w.radius[k] as f64;
                     if t.abs() < w.width[k] as f64 {
                         v += w.height[k] as f64 * (std::f64::consts::PI * t / w.width[k] as f64).sin();
@@ -309,7 +333,7 @@ mod tests {
             for tau in [0.3f32, 0.7, 1.5] {
                 let w = waves(&[(0.12, 0.12, 120, tau)]);
                 let mut out = vec![0.0; grid.len()];
-                accumulate(&w, &c, order, &grid, WaveMethod::Annulus, &mut out);
+                accumulate(&w, order, &grid, WaveMethod::Annulus, &mut out);
                 assert!(out.iter().any(|v| *v != 0.0));
                 let tol = tolerance(&w, &c, order) as f32;
                 for iz in 0..80 {
@@ -343,7 +367,7 @@ mod tests {
             let want = ghost_cells(&w, &grid, order);
             for method in [WaveMethod::Annulus, WaveMethod::EveryNode] {
                 let mut got = vec![0.0f32; grid.len()];
-                accumulate(&w, &c, order, &grid, method, &mut got);
+                accumulate(&w, order, &grid, method, &mut got);
                 let tol = tolerance(&w, &c, order);
                 for (k, (g, r)) in got.iter().zip(&want).enumerate() {
                     prop_assert!((*g as f64 - *r as f64).abs() <= tol, "node {}: {} vs {} ({:?})", k, g, r, method);

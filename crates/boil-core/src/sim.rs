@@ -67,6 +67,8 @@ pub struct Simulation {
     bubbles: Bubbles,
     merger: Merger,
     bumps: surface::Bumps,
+    /// The fast wave sum's tables, reused between steps.
+    wave_sum: waves::WaveSum,
     floor_index: FloorIndex,
     gen_ok: Vec<u8>,
     waves: Waves,
@@ -106,6 +108,7 @@ impl Simulation {
             bubbles: Bubbles::with_capacity(scene.bubbles.cap as usize),
             merger: Merger::default(),
             bumps: surface::Bumps::default(),
+            wave_sum: waves::WaveSum::default(),
             floor_index: FloorIndex::default(),
             gen_ok: Vec::new(),
             waves: Waves::default(),
@@ -371,14 +374,7 @@ impl Simulation {
     fn surface_phases(&mut self, st: &mut StepStats, clock: &mut Stopwatch) {
         self.heights.fill(0.0);
         let order = self.scene.waves.reflection_order;
-        waves::accumulate(
-            &self.waves,
-            &self.scene.container,
-            order,
-            &self.grid,
-            self.methods.waves,
-            &mut self.heights,
-        );
+        self.wave_sum.accumulate(&self.waves, order, &self.grid, self.methods.waves, &mut self.heights);
         st.phase_seconds[Phase::Waves as usize] = clock.lap();
         surface::accumulate_bubbles(
             &self.bubbles.view(),

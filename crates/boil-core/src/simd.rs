@@ -119,19 +119,11 @@ mod imp {
             // SAFETY: SSE2 is part of the x86-64 baseline.
             F32x4(unsafe { _mm_and_ps(self.0, _mm_castsi128_ps(m.0)) })
         }
-        /// The lanes where `m` is set, `other` elsewhere.
+        /// The lanes in reverse order: lane `l` is lane `3 − l` of `self`.
         #[inline(always)]
-        pub(crate) fn select(self, m: I32x4, other: Self) -> Self {
+        pub(crate) fn reverse(self) -> Self {
             // SAFETY: SSE2 is part of the x86-64 baseline.
-            let m = unsafe { _mm_castsi128_ps(m.0) };
-            // SAFETY: SSE2 is part of the x86-64 baseline.
-            F32x4(unsafe { _mm_or_ps(_mm_and_ps(self.0, m), _mm_andnot_ps(m, other.0)) })
-        }
-        /// The lanes' bits.
-        #[inline(always)]
-        pub(crate) fn to_bits(self) -> I32x4 {
-            // SAFETY: SSE2 is part of the x86-64 baseline.
-            I32x4(unsafe { _mm_castps_si128(self.0) })
+            F32x4(unsafe { _mm_shuffle_ps::<0x1B>(self.0, self.0) })
         }
     }
 
@@ -147,6 +139,7 @@ mod imp {
             I32x4(unsafe { _mm_setr_epi32(a[0], a[1], a[2], a[3]) })
         }
         #[inline(always)]
+        #[cfg_attr(not(test), allow(dead_code))]
         pub(crate) fn to_array(self) -> [i32; 4] {
             let mut a = [0i32; 4];
             // SAFETY: `a` has room for 16 bytes.
@@ -157,11 +150,6 @@ mod imp {
         pub(crate) fn add(self, o: Self) -> Self {
             // SAFETY: SSE2 is part of the x86-64 baseline.
             I32x4(unsafe { _mm_add_epi32(self.0, o.0) })
-        }
-        #[inline(always)]
-        pub(crate) fn sub(self, o: Self) -> Self {
-            // SAFETY: SSE2 is part of the x86-64 baseline.
-            I32x4(unsafe { _mm_sub_epi32(self.0, o.0) })
         }
         /// `self > o` per lane, signed.
         #[inline(always)]
@@ -271,15 +259,10 @@ mod imp {
         pub(crate) fn and(self, m: I32x4) -> Self {
             F32x4(v128_and(self.0, m.0))
         }
-        /// The lanes where `m` is set, `other` elsewhere.
+        /// The lanes in reverse order: lane `l` is lane `3 − l` of `self`.
         #[inline(always)]
-        pub(crate) fn select(self, m: I32x4, other: Self) -> Self {
-            F32x4(v128_bitselect(self.0, other.0, m.0))
-        }
-        /// The lanes' bits.
-        #[inline(always)]
-        pub(crate) fn to_bits(self) -> I32x4 {
-            I32x4(self.0)
+        pub(crate) fn reverse(self) -> Self {
+            F32x4(i32x4_shuffle::<3, 2, 1, 0>(self.0, self.0))
         }
     }
 
@@ -293,6 +276,7 @@ mod imp {
             I32x4(i32x4(a[0], a[1], a[2], a[3]))
         }
         #[inline(always)]
+        #[cfg_attr(not(test), allow(dead_code))]
         pub(crate) fn to_array(self) -> [i32; 4] {
             [
                 i32x4_extract_lane::<0>(self.0),
@@ -304,10 +288,6 @@ mod imp {
         #[inline(always)]
         pub(crate) fn add(self, o: Self) -> Self {
             I32x4(i32x4_add(self.0, o.0))
-        }
-        #[inline(always)]
-        pub(crate) fn sub(self, o: Self) -> Self {
-            I32x4(i32x4_sub(self.0, o.0))
         }
         /// `self > o` per lane, signed.
         #[inline(always)]
@@ -412,18 +392,11 @@ mod imp {
         pub(crate) fn and(self, m: I32x4) -> Self {
             F32x4([0, 1, 2, 3].map(|l| f32::from_bits(self.0[l].to_bits() & m.0[l] as u32)))
         }
-        /// The lanes where `m` is set, `other` elsewhere.
+        /// The lanes in reverse order: lane `l` is lane `3 − l` of `self`.
         #[inline(always)]
-        pub(crate) fn select(self, m: I32x4, other: Self) -> Self {
-            F32x4([0, 1, 2, 3].map(|l| {
-                let m = m.0[l] as u32;
-                f32::from_bits(self.0[l].to_bits() & m | other.0[l].to_bits() & !m)
-            }))
-        }
-        /// The lanes' bits.
-        #[inline(always)]
-        pub(crate) fn to_bits(self) -> I32x4 {
-            I32x4(self.0.map(|v| v.to_bits() as i32))
+        pub(crate) fn reverse(self) -> Self {
+            let a = self.0;
+            F32x4([a[3], a[2], a[1], a[0]])
         }
     }
 
@@ -437,16 +410,13 @@ mod imp {
             I32x4(a)
         }
         #[inline(always)]
+        #[cfg_attr(not(test), allow(dead_code))]
         pub(crate) fn to_array(self) -> [i32; 4] {
             self.0
         }
         #[inline(always)]
         pub(crate) fn add(self, o: Self) -> Self {
             I32x4(imap2(self.0, o.0, i32::wrapping_add))
-        }
-        #[inline(always)]
-        pub(crate) fn sub(self, o: Self) -> Self {
-            I32x4(imap2(self.0, o.0, i32::wrapping_sub))
         }
         /// `self > o` per lane, signed.
         #[inline(always)]
@@ -500,9 +470,6 @@ mod tests {
         let m = va.lt(vb);
         assert_eq!(bits(va.and(m)), [0, (-0.0f32).to_bits(), 0, 0]);
         assert_eq!(bits(vb.and(m)), [0, 7.0f32.to_bits(), 0, 0]);
-        assert_eq!(bits(va.select(m, vb))[0], 0.25f32.to_bits());
-        assert_eq!(bits(va.select(m, vb))[1], (-0.0f32).to_bits());
-        assert_eq!(bits(va.select(m, vb))[2], (-1.0f32).to_bits());
         let i = I32x4::from_array([-3, 0, 5, 1 << 20]);
         assert_eq!(i.add(I32x4::from_array(IOTA)).to_array(), [-3, 1, 7, (1 << 20) + 3]);
         assert_eq!(i.gt(I32x4::splat(0)).to_array(), [0, 0, -1, -1]);
@@ -513,8 +480,7 @@ mod tests {
         assert!(I32x4::from_array([0, 0, -1, 0]).any() && i.any());
         assert!(F32x4::splat(1.0).le(F32x4::splat(1.0)).to_array().iter().all(|&m| m == -1));
         assert_eq!(i.to_f32().to_array(), [-3.0, 0.0, 5.0, (1 << 20) as f32]);
-        assert_eq!(i.sub(I32x4::splat(2)).to_array(), [-5, -2, 3, (1 << 20) - 2]);
-        assert_eq!(va.to_bits().to_array(), a.map(|v| v.to_bits() as i32));
+        assert_eq!(bits(va.reverse()), [a[3], a[2], a[1], a[0]].map(f32::to_bits));
         let mut s = [0.0f32; 5];
         va.store(&mut s[1..]);
         assert_eq!(F32x4::load(&s[1..]).to_array().map(f32::to_bits), a.map(f32::to_bits));

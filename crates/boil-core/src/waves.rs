@@ -13,10 +13,10 @@
 
 use crate::maths::{cbrt, sin_pi_coefficients, sin_pi_scaled};
 use crate::par;
-use crate::reflect::{image_coord, max_image_distance};
+use crate::reflect::{image_index, max_image_distance};
 use crate::scene::{Container, Waves as WaveParams};
-use crate::simd::{F32x4, I32x4, IOTA};
-use crate::surface::{band_rows, node_coord, node_range, Grid, RANGE_PAD};
+use crate::surface::{band_rows, Grid};
+pub use crate::wave_sum::WaveSum;
 
 /// How ring waves are summed onto the surface grid.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -135,15 +135,14 @@ impl Waves {
     }
 }
 
-/// One wave, ready to evaluate: half-width w \[m\], 1/w \[m⁻¹\], ring radius
-/// R \[m\] and the sine coefficients for its height h \[m\]
+/// One wave, ready to evaluate: 1/w \[m⁻¹\] for its half-width w, ring
+/// radius R \[m\] and the sine coefficients for its height h \[m\]
 /// ([`sin_pi_coefficients`]).
 #[derive(Clone, Copy, Debug)]
-struct Ring {
-    w: f32,
-    inv_w: f32,
-    r: f32,
-    p: [f32; 5],
+pub(crate) struct Ring {
+    pub(crate) inv_w: f32,
+    pub(crate) r: f32,
+    pub(crate) p: [f32; 5],
 }
 
 /// `o` plus the ring's displacement at a node `ddx` \[m\] along x from the
@@ -159,7 +158,7 @@ struct Ring {
 /// and figures show, and the paper evaluates "only the waves that affect
 /// the grid"; see docs/model.md#ring-profile.
 #[inline(always)]
-fn ring_add(o: f32, ddx: f32, ddz2: f32, ring: &Ring) -> f32 {
+pub(crate) fn ring_add(o: f32, ddx: f32, ddz2: f32, ring: &Ring) -> f32 {
     let d = (ddx * ddx + ddz2).sqrt();
     let u = (d - ring.r) * ring.inv_w;
     let u2 = u * u;
@@ -170,320 +169,97 @@ fn ring_add(o: f32, ddx: f32, ddz2: f32, ring: &Ring) -> f32 {
     }
 }
 
+#[inline]
+pub(crate) fn ring_of(w: &Waves, k: usize) -> Ring {
+    let wd = w.width[k];
+    Ring { inv_w: 1.0 / wd, r: w.radius[k], p: sin_pi_coefficients(w.height[k]) }
+}
+
+/// The index `m` of the point `m · spacing / 2` nearest to `x` \[m\] (ties
+/// away from zero) on an axis of nodes `spacing` \[m\] apart: the half-node
+/// lattice, where node `i` is `2 i + 1` and the walls are `0` and `2 n`.
+///
+/// ```
+/// use boil_core::waves::half_node;
+/// assert_eq!(half_node(0.0, 0.1), 0);
+/// assert_eq!(half_node(0.05, 0.1), 1); // node 0
+/// assert_eq!(half_node(0.26, 0.1), 5); // nearest is node 2, at 0.25
+/// assert_eq!(half_node(-0.04, 0.1), -1);
+/// ```
+pub fn half_node(x: f32, spacing: f32) -> i64 {
+    (x as f64 / (0.5 * spacing as f64)).round() as i64
+}
+
 /// Adds every wave's ring profile, with wall images up to `order`, to `out`
-/// (a `grid`-shaped field \[m\], see [`crate::surface`] for the layout).
-///
-/// Images are those of [`crate::reflect::images`]; every node sums its
-/// terms in wave order, then image order, with either `method`, on any
-/// thread count, so the two methods give the same bits, provided no entry
-/// of `out` is −0.0 (the fast path adds +0.0 to some nodes off the rings,
-/// which is the identity for every other value; a field that starts at
-/// +0.0 and only ever has terms added never holds −0.0). The grid is split
-/// into bands of rows, each evaluated (in parallel) over all waves.
-///
-/// PAPER: §4.1 Effect_waves = Σ_k EW_k, with the reflection "as if there are
-/// grid cells outside the container".
-/// DEVIATION: images up to any `order`, because order 1 (the paper's ghost
-/// cells) lets a ring vanish at a second wall; see
-/// docs/model.md#reflection-order.
-pub fn accumulate(w: &Waves, c: &Container, order: u32, grid: &Grid, method: WaveMethod, out: &mut [f32]) {
-    assert_eq!(out.len(), grid.len(), "surface field size");
-    if w.is_empty() || grid.is_empty() {
-        return;
-    }
-    let rows = band_rows(grid.nz);
-    par::for_chunks_mut(out, rows * grid.nx, |band, chunk| {
-        let iz0 = band * rows;
-        match method {
-            WaveMethod::Annulus => annulus_band(w, c, order, grid, iz0, chunk),
-            WaveMethod::EveryNode => every_node_band(w, c, order, grid, iz0, chunk),
+/// (a `grid`-shaped field \[m\], see [`crate::surface`] for the layout),
+/// allocating the fast method's tables each call; [`WaveSum::accumulate`]
+/// reuses them.
+pub fn accumulate(w: &Waves, order: u32, grid: &Grid, method: WaveMethod, out: &mut [f32]) {
+    WaveSum::default().accumulate(w, order, grid, method, out);
+}
+
+impl WaveSum {
+    /// Adds every wave's ring profile, with wall images up to `order`, to
+    /// `out` (a `grid`-shaped field \[m\], see [`crate::surface`] for the
+    /// layout). The walls are the grid's edges: `grid` must cover the
+    /// container ([`Grid::over`]).
+    ///
+    /// Each ring is centred on the point of the half-node lattice nearest
+    /// its centre ([`half_node`]), and so are its images
+    /// ([`crate::reflect::image_index`]). Every node sums its terms in wave
+    /// order, then image order ([`crate::reflect::images`]), with either
+    /// `method`, on any thread count, so the two methods give the same bits,
+    /// provided no entry of `out` is −0.0 (the fast path adds +0.0 to some
+    /// nodes off the rings, which is the identity for every other value; a
+    /// field that starts at +0.0 and only ever has terms added never holds
+    /// −0.0).
+    ///
+    /// PAPER: §4.1 Effect_waves = Σ_k EW_k, with the reflection "as if there
+    /// are grid cells outside the container".
+    /// DEVIATION: images up to any `order`, because order 1 (the paper's
+    /// ghost cells) lets a ring vanish at a second wall; see
+    /// docs/model.md#reflection-order. Ring centres on the half-node lattice
+    /// (moved by a quarter node spacing at most), so that a ring's nodes
+    /// pair up across its centre; see docs/model.md#ring-centres.
+    pub fn accumulate(&mut self, w: &Waves, order: u32, grid: &Grid, method: WaveMethod, out: &mut [f32]) {
+        assert_eq!(out.len(), grid.len(), "surface field size");
+        if w.is_empty() || grid.is_empty() {
+            return;
         }
-    });
+        match method {
+            WaveMethod::Annulus => self.annulus(w, order, grid, out),
+            WaveMethod::EveryNode => {
+                let rows = band_rows(grid.nz);
+                par::for_chunks_mut(out, rows * grid.nx, |band, chunk| {
+                    every_node_band(w, order, grid, band * rows, chunk)
+                });
+            }
+        }
+    }
 }
 
 /// The reference: rows `iz0..` of `band`, every node, every wave and image.
-fn every_node_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
+fn every_node_band(w: &Waves, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
     let n = order as i32;
+    let (hx, hz) = (0.5 * grid.dx, 0.5 * grid.dz);
+    let (ex, ez) = (2 * grid.nx as i64, 2 * grid.nz as i64);
     for k in 0..w.len() {
         let ring = ring_of(w, k);
+        let (mx, mz) = (half_node(w.x[k], grid.dx), half_node(w.z[k], grid.dz));
         for j in -n..=n {
-            let cz = image_coord(w.z[k], c.length, j);
+            let mzj = image_index(mz, ez, j);
             for i in -n..=n {
-                let cx = image_coord(w.x[k], c.width, i);
+                let mxi = image_index(mx, ex, i);
                 for (r, row) in band.chunks_exact_mut(grid.nx).enumerate() {
-                    let ddz = node_coord(iz0 + r, grid.dz) - cz;
+                    let ddz = (2 * (iz0 + r) as i64 + 1 - mzj) as f32 * hz;
                     let ddz2 = ddz * ddz;
                     for (ix, o) in row.iter_mut().enumerate() {
-                        *o = ring_add(*o, node_coord(ix, grid.dx) - cx, ddz2, &ring);
+                        let ddx = (2 * ix as i64 + 1 - mxi) as f32 * hx;
+                        *o = ring_add(*o, ddx, ddz2, &ring);
                     }
                 }
             }
         }
-    }
-}
-
-#[inline]
-fn ring_of(w: &Waves, k: usize) -> Ring {
-    let wd = w.width[k];
-    Ring { w: wd, inv_w: 1.0 / wd, r: w.radius[k], p: sin_pi_coefficients(w.height[k]) }
-}
-
-/// Nodes per block: one vector of [`F32x4`].
-const L: usize = 4;
-
-/// A ring's constants in every lane.
-#[derive(Clone, Copy)]
-struct RingLanes {
-    r: F32x4,
-    inv_w: F32x4,
-    p: [F32x4; 5],
-}
-
-impl RingLanes {
-    #[inline(always)]
-    fn of(ring: &Ring) -> RingLanes {
-        RingLanes { r: F32x4::splat(ring.r), inv_w: F32x4::splat(ring.inv_w), p: ring.p.map(F32x4::splat) }
-    }
-}
-
-/// The fast path: rows `iz0..` of `band`; per wave, per image whose
-/// padded disk reaches the grid, only the rows that the annulus
-/// `[R − w, R + w]` (padded by [`RANGE_PAD`]) reaches within the grid's x
-/// range, less the rows its hole covers from end to end, and in each row
-/// only the outer chord minus the inner chord (only the chord on the
-/// grid's side for an image beyond a wall). Every node that the per-node
-/// test can accept is visited exactly once; the others visited are left
-/// unchanged by it.
-///
-/// Loops run wave, image row `j`, image column `i`, grid row, so every node
-/// sums its terms in wave order, then image order. The chords of four grid
-/// rows are found at once ([`chords_x4`]); each row then gets one block for
-/// its left chord and one for its right, whatever their lengths (a ring is
-/// typically a few nodes thick), and a further block per [`L`] nodes of a
-/// longer chord. Written once against [`F32x4`] (SSE2 natively, SIMD128 in
-/// wasm), so every build runs the same vector code and gives the same bits,
-/// every lane being [`ring_add`]. (An AVX2 build of the same code measured
-/// no faster on the development machine, so there is none.)
-fn annulus_band(w: &Waves, c: &Container, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
-    let n = order as i32;
-    let nx = grid.nx;
-    let iz1 = iz0 + band.len() / nx;
-    let inv_dz = 1.0 / grid.dz;
-    // The band's extent along z and the grid's along x [m]: no node of
-    // them lies outside.
-    let (z_lo, z_hi) = (iz0 as f32 * grid.dz, iz1 as f32 * grid.dz);
-    let x_hi = nx as f32 * grid.dx;
-    // Bound on |cx| + |cz| of every image centre, for the padding.
-    let span = (n + 1) as f32 * (c.width.abs() + c.length.abs());
-    for k in 0..w.len() {
-        let ring = ring_of(w, k);
-        let lanes = RingLanes::of(&ring);
-        let pad = RANGE_PAD * (w.x[k].abs() + w.z[k].abs() + span + ring.r + ring.w);
-        let ro = ring.r + ring.w + pad;
-        let ri = ring.r - ring.w - pad;
-        let (ro2, ri2) = (ro * ro, if ri > 0.0 { ri * ri } else { 0.0 });
-        for j in -n..=n {
-            let cz = image_coord(w.z[k], c.length, j);
-            if cz + ro < z_lo || cz - ro > z_hi {
-                continue;
-            }
-            for i in -n..=n {
-                let cx = image_coord(w.x[k], c.width, i);
-                // Distances [m] from the centre to the nearer and the
-                // farther end of the rows along x.
-                let near = if cx < 0.0 {
-                    -cx
-                } else if cx > x_hi {
-                    cx - x_hi
-                } else {
-                    0.0
-                };
-                let far = cx.abs().max((cx - x_hi).abs());
-                if near >= ro {
-                    continue;
-                }
-                // Rows the outer circle reaches within the grid's x range,
-                // less the rows its hole covers from end to end.
-                let reach = (ro2 - near * near).sqrt() + pad;
-                let (r_lo, r_hi) = node_range(cz, reach, inv_dz, grid.nz);
-                let (r_lo, r_hi) = (r_lo.max(iz0), r_hi.min(iz1));
-                let hollow2 = ri2 - far * far;
-                let (h_lo, h_hi) = if hollow2 > 0.0 {
-                    hollow_rows(cz, hollow2.sqrt() - 2.0 * pad, inv_dz, r_lo, r_hi)
-                } else {
-                    (r_hi, r_hi)
-                };
-                let image = Image { cx, cz, ro2, ri2 };
-                // A centre left of the grid has no node on its left chords,
-                // one right of it none on its right chords.
-                for (lo, hi) in [(r_lo, h_lo), (h_hi, r_hi)] {
-                    match (cx > 0.0, cx < x_hi) {
-                        (true, true) => image.rows::<true, true>(lo, hi, iz0, grid, band, &ring, &lanes),
-                        (false, _) => image.rows::<false, true>(lo, hi, iz0, grid, band, &ring, &lanes),
-                        (true, false) => image.rows::<true, false>(lo, hi, iz0, grid, band, &ring, &lanes),
-                    }
-                }
-            }
-        }
-    }
-}
-
-/// The rows `lo..hi` within `r_lo..r_hi` whose nodes all lie within `q`
-/// \[m\] of `cz` along z, or fewer (an empty range, at `r_hi`, if none): a
-/// row is counted only if its node lies strictly inside `(cz − q, cz + q)`
-/// with a node's margin of rounding.
-fn hollow_rows(cz: f32, q: f32, inv_dz: f32, r_lo: usize, r_hi: usize) -> (usize, usize) {
-    if q <= 0.0 {
-        return (r_hi, r_hi);
-    }
-    // Node iz is at (iz + ½) dz: inside when (cz − q)/dz − ½ < iz < (cz + q)/dz − ½.
-    let lo = ((cz - q) * inv_dz - 0.5).floor() + 2.0;
-    let hi = ((cz + q) * inv_dz - 0.5).ceil() - 1.0;
-    if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) || hi <= r_lo as f32 || lo >= r_hi as f32 {
-        return (r_hi, r_hi);
-    }
-    let lo = (lo.max(r_lo as f32) as usize).min(r_hi);
-    let hi = (hi as usize).clamp(lo, r_hi);
-    (lo, hi)
-}
-
-/// One image of a ring: its centre (cx, cz) \[m\] and the padded outer and
-/// inner squared radii \[m²\].
-struct Image {
-    cx: f32,
-    cz: f32,
-    ro2: f32,
-    ri2: f32,
-}
-
-impl Image {
-    /// Adds the ring to the grid rows `lo..hi` of `band` (which starts at
-    /// row `iz0`), the left chords only if `LEFT`, the right only if
-    /// `RIGHT`.
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn rows<const LEFT: bool, const RIGHT: bool>(
-        &self,
-        lo: usize,
-        hi: usize,
-        iz0: usize,
-        grid: &Grid,
-        band: &mut [f32],
-        ring: &Ring,
-        lanes: &RingLanes,
-    ) {
-        let nx = grid.nx;
-        let mut iz = lo;
-        while iz < hi {
-            let [a, b, e0, e1] = chords_x4(iz, hi, self.cz, self.cx, self.ro2, self.ri2, grid);
-            for q in 0..4.min(hi - iz) {
-                let ddz = node_coord(iz + q, grid.dz) - self.cz;
-                let ddz2 = ddz * ddz;
-                let row = &mut band[(iz + q - iz0) * nx..][..nx];
-                if nx < L {
-                    for (ix, o) in row.iter_mut().enumerate().take(b[q] as usize).skip(a[q] as usize) {
-                        *o = ring_add(*o, node_coord(ix, grid.dx) - self.cx, ddz2, ring);
-                    }
-                    continue;
-                }
-                let at = Row { dx: grid.dx, cx: self.cx, ddz2 };
-                if LEFT {
-                    at.chord(row, a[q], e0[q], lanes);
-                }
-                if RIGHT {
-                    at.chord(row, e1[q], b[q], lanes);
-                }
-            }
-            iz += 4;
-        }
-    }
-}
-
-/// The chords of the four grid rows `iz..iz + 4` through the image at
-/// (cx, cz) of a ring of padded outer and inner squared radii `ro2`, `ri2`
-/// \[m²\]: `[a, b, e0, e1]`, lane `q` for row `iz + q`, with `a..b` the nodes
-/// that may lie within the outer radius of the centre and `e0..e1` those
-/// surely within the inner one (the hole, empty when there is none). Rows
-/// from `r_hi` on get empty chords.
-///
-/// Node `q` sits at index-space coordinate `q + ½`, so the nodes between
-/// two coordinates `x₀ < x₁` are those from `x₀ / dx` to `x₁ / dx`, each
-/// rounded to the nearest integer. Rounding either way by half a node at
-/// most moves a bound onto a node exactly at `x₀` or `x₁`, which
-/// [`RANGE_PAD`] keeps outside the annulus (or inside its hole). The
-/// rounding adds 1.5 × 2²³, which leaves the nearest integer in the low
-/// mantissa bits (any `nx ≤ 2²²` the scene allows), after clamping to
-/// `[0, nx]`.
-#[inline(always)]
-fn chords_x4(iz: usize, r_hi: usize, cz: f32, cx: f32, ro2: f32, ri2: f32, grid: &Grid) -> [[i32; 4]; 4] {
-    const MAGIC: f32 = 12_582_912.0;
-    let zero = F32x4::splat(0.0);
-    let rows = I32x4::splat(iz as i32).add(I32x4::from_array(IOTA));
-    let live = I32x4::splat(r_hi as i32).gt(rows);
-    // node_coord(iz + q, dz) − cz.
-    let ddz = rows.to_f32().add(F32x4::splat(0.5)).mul(F32x4::splat(grid.dz)).sub(F32x4::splat(cz));
-    let ddz2 = ddz.mul(ddz);
-    let out2 = F32x4::splat(ro2).sub(ddz2);
-    let in2 = F32x4::splat(ri2).sub(ddz2);
-    let ho = out2.and(zero.lt(out2).and(live)).sqrt();
-    let hi = in2.and(zero.lt(in2).and(live)).sqrt();
-    let (c, inv_dx, n) = (F32x4::splat(cx), F32x4::splat(1.0 / grid.dx), F32x4::splat(grid.nx as f32));
-    let bound = |half: F32x4, sign: bool| {
-        let x = if sign { c.add(half) } else { c.sub(half) };
-        let v = x.mul(inv_dx);
-        let v = v.and(zero.lt(v));
-        let v = v.select(v.lt(n), n);
-        v.add(F32x4::splat(MAGIC)).to_bits().sub(I32x4::splat(MAGIC.to_bits() as i32)).to_array()
-    };
-    [bound(ho, false), bound(ho, true), bound(hi, false), bound(hi, true)]
-}
-
-/// One grid row against one image of a ring: node spacing `dx` \[m\], the
-/// image centre's x \[m\] and the row's squared z distance to it \[m²\].
-struct Row {
-    dx: f32,
-    cx: f32,
-    ddz2: f32,
-}
-
-impl Row {
-    /// Adds the ring to the nodes `s..e` of a row of at least [`L`] nodes:
-    /// one block whatever the chord's length (a ring is typically a few
-    /// nodes thick), then one per further [`L`] nodes.
-    #[inline(always)]
-    fn chord(&self, row: &mut [f32], s: i32, e: i32, ring: &RingLanes) {
-        self.block(row, s, e, ring);
-        let mut s = s + L as i32;
-        while s < e {
-            self.block(row, s, e, ring);
-            s += L as i32;
-        }
-    }
-
-    /// [`ring_add`] on the nodes `s..e` ∩ `s..s + L` of `row`: the block of
-    /// [`L`] nodes from `s`, or ending at the row's end if that is nearer,
-    /// its lanes outside `s..e` masked off.
-    ///
-    /// Per lane this is [`ring_add`] exactly: the same operations, and
-    /// "off" added as +0.0, which is `o` bit for bit for every `o` but −0
-    /// (see [`accumulate`]), so the block is one vector per step.
-    #[inline(always)]
-    fn block(&self, row: &mut [f32], s: i32, e: i32, ring: &RingLanes) {
-        let f = s.min((row.len() - L) as i32);
-        let idx = I32x4::splat(f).add(I32x4::from_array(IOTA));
-        let chord = I32x4::splat(s).gt(idx).and_not(I32x4::splat(e).gt(idx));
-        // node_coord(ix, dx) − cx.
-        let ddx = idx.to_f32().add(F32x4::splat(0.5)).mul(F32x4::splat(self.dx)).sub(F32x4::splat(self.cx));
-        let d = ddx.mul(ddx).add(F32x4::splat(self.ddz2)).sqrt();
-        let u = d.sub(ring.r).mul(ring.inv_w);
-        let u2 = u.mul(u);
-        let on = u2.lt(F32x4::splat(1.0)).and(chord);
-        let p = &ring.p;
-        let poly = p[0].add(u2.mul(p[1].add(u2.mul(p[2].add(u2.mul(p[3].add(u2.mul(p[4]))))))));
-        // sin_pi_scaled: u (1 − u²) p(u²).
-        let term = u.mul(F32x4::splat(1.0).sub(u2)).mul(poly);
-        let cell = &mut row[f as usize..];
-        F32x4::load(cell).add(term.and(on)).store(cell);
     }
 }
 
@@ -500,9 +276,9 @@ mod tests {
         Container { width, length, water_depth: 0.1 }
     }
 
-    fn run(w: &Waves, c: &Container, order: u32, grid: &Grid, method: WaveMethod) -> Vec<f32> {
+    fn run(w: &Waves, order: u32, grid: &Grid, method: WaveMethod) -> Vec<f32> {
         let mut out = vec![0.0; grid.len()];
-        accumulate(w, c, order, grid, method, &mut out);
+        accumulate(w, order, grid, method, &mut out);
         out
     }
 
@@ -587,7 +363,8 @@ mod tests {
 
     #[test]
     fn every_node_matches_the_formula() {
-        // Independent f64 evaluation of h sin(π (d − R) / w), no images.
+        // Independent f64 evaluation of h sin(π (d − R) / w) about the
+        // centres rounded to the half-node lattice, no images.
         let p = params();
         let c = container(0.24, 0.18);
         let grid = Grid::over(&c, 48, 36);
@@ -595,14 +372,16 @@ mod tests {
         w.spawn(0.07, 0.11, 120, &p);
         w.advance(0.2, &p, &c);
         w.spawn(0.18, 0.03, 40, &p);
-        let got = run(&w, &c, 0, &grid, WaveMethod::EveryNode);
+        let got = run(&w, 0, &grid, WaveMethod::EveryNode);
         let mut nonzero = 0;
         for iz in 0..grid.nz {
             for ix in 0..grid.nx {
                 let (x, z) = ((ix as f64 + 0.5) * grid.dx as f64, (iz as f64 + 0.5) * grid.dz as f64);
                 let mut want = 0.0f64;
                 for k in 0..w.len() {
-                    let d = ((x - w.x[k] as f64).powi(2) + (z - w.z[k] as f64).powi(2)).sqrt();
+                    let cx = half_node(w.x[k], grid.dx) as f64 * 0.5 * grid.dx as f64;
+                    let cz = half_node(w.z[k], grid.dz) as f64 * 0.5 * grid.dz as f64;
+                    let d = ((x - cx).powi(2) + (z - cz).powi(2)).sqrt();
                     let t = d - w.radius[k] as f64;
                     if t.abs() < w.width[k] as f64 {
                         let u = std::f64::consts::PI * t / w.width[k] as f64;
@@ -625,12 +404,45 @@ mod tests {
         let mut w = Waves::default();
         w.spawn(grid.node_x(120), grid.node_z(120), 100, &p);
         w.advance(0.3, &p, &c);
-        let out = run(&w, &c, 0, &grid, WaveMethod::Annulus);
+        let out = run(&w, 0, &grid, WaveMethod::Annulus);
         let (r, wd) = (w.radius[0], w.width[0]);
         let at = |d: f32| out[120 * 240 + 120 + (d / grid.dx).round() as usize];
         assert!(at(r - 0.5 * wd) < 0.0);
         assert!(at(r + 0.5 * wd) > 0.0);
         assert_eq!(at(r - 1.5 * wd), 0.0);
+    }
+
+    #[test]
+    fn a_ring_is_exactly_symmetric_about_its_lattice_centre() {
+        // Centred on a node (odd lattice index) and between two (even), no
+        // images: the fast path reads each table row forwards to one side
+        // and backwards to the other, so mirrored nodes get the same bits.
+        let p = params();
+        let c = container(0.3, 0.2);
+        let grid = Grid::over(&c, 60, 40);
+        for (mx, mz) in [(61i64, 41i64), (60, 40), (59, 40), (61, 38)] {
+            let mut w = Waves::default();
+            w.spawn(mx as f32 * 0.5 * grid.dx + 1e-4 * grid.dx, mz as f32 * 0.5 * grid.dz, 150, &p);
+            w.advance(0.25, &p, &c);
+            assert_eq!((half_node(w.x[0], grid.dx), half_node(w.z[0], grid.dz)), (mx, mz));
+            let out = run(&w, 0, &grid, WaveMethod::Annulus);
+            let mut pairs = 0;
+            for iz in 0..grid.nz as i64 {
+                for ix in 0..grid.nx as i64 {
+                    // Node 2 ix + 1 mirrors onto 2 m − 2 ix − 1, node m − 1 − ix.
+                    let (jx, jz) = (mx - 1 - ix, mz - 1 - iz);
+                    if !(0..grid.nx as i64).contains(&jx) || !(0..grid.nz as i64).contains(&jz) {
+                        continue;
+                    }
+                    let v = out[iz as usize * grid.nx + ix as usize];
+                    let at = |x: i64, z: i64| out[z as usize * grid.nx + x as usize].to_bits();
+                    assert_eq!(v.to_bits(), at(jx, iz), "x mirror of ({ix}, {iz}) about {mx}");
+                    assert_eq!(v.to_bits(), at(ix, jz), "z mirror of ({ix}, {iz}) about {mz}");
+                    pairs += (v != 0.0) as usize;
+                }
+            }
+            assert!(pairs > 100, "the ring should cover many mirrored nodes, got {pairs}");
+        }
     }
 
     #[test]
@@ -646,7 +458,7 @@ mod tests {
         }
         let at = |threads: usize| {
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-            pool.install(|| run(&w, &c, 2, &grid, WaveMethod::Annulus))
+            pool.install(|| run(&w, 2, &grid, WaveMethod::Annulus))
         };
         let one = at(1);
         for threads in [2, 3, 8] {
@@ -664,7 +476,7 @@ mod tests {
             length in 0.01f32..1.5,
             nx in 1usize..100,
             nz in 1usize..100,
-            order in 0u32..=2,
+            order in 0u32..=3,
             k_w in 1e-4f32..2e-2,
             c_w in 0.01f32..1.0,
             waves in prop::collection::vec(
@@ -685,8 +497,8 @@ mod tests {
                 w.width[last] = wd;
                 w.radius[last] = r;
             }
-            let fast = run(&w, &c, order, &grid, WaveMethod::Annulus);
-            let slow = run(&w, &c, order, &grid, WaveMethod::EveryNode);
+            let fast = run(&w, order, &grid, WaveMethod::Annulus);
+            let slow = run(&w, order, &grid, WaveMethod::EveryNode);
             for (k, (a, b)) in fast.iter().zip(&slow).enumerate() {
                 prop_assert_eq!(a.to_bits(), b.to_bits(), "node {}: {} vs {}", k, a, b);
             }
@@ -707,8 +519,8 @@ mod tests {
                 w.spawn(fx * c.width, fz * c.length, size, &p);
                 w.advance(age, &WaveParams { h_min: 0.0, reflection_order: 8, ..p.clone() }, &c);
             }
-            let fast = run(&w, &c, order, &grid, WaveMethod::Annulus);
-            let slow = run(&w, &c, order, &grid, WaveMethod::EveryNode);
+            let fast = run(&w, order, &grid, WaveMethod::Annulus);
+            let slow = run(&w, order, &grid, WaveMethod::EveryNode);
             for (k, (a, b)) in fast.iter().zip(&slow).enumerate() {
                 prop_assert_eq!(a.to_bits(), b.to_bits(), "node {}: {} vs {}", k, a, b);
             }
