@@ -302,10 +302,11 @@ fn fill(ring: &Ring, t: &Table, spans: &[Span], hx: f32, hz: f32, values: &mut [
 }
 
 /// Adds every table to rows `iz0..` of `band`: per wave, per image that
-/// reaches the grid (row `j`, then column `i`), per grid row it reaches,
-/// the row's entries to the right of the centre and, mirrored, to its left
-/// (without the centre's own column twice). So every node sums its terms
-/// in wave order, then image order.
+/// reaches the grid (row `j`, then column `i`), per table row, the one or
+/// two grid rows it falls on (mirrored across the centre), the row's
+/// entries to the right of the centre and, mirrored, to its left (without
+/// the centre's own column twice). So every node sums its terms in wave
+/// order, then image order.
 #[allow(clippy::too_many_arguments)]
 fn add_band(
     tables: &[Table],
@@ -317,35 +318,64 @@ fn add_band(
     iz0: usize,
     band: &mut [f32],
 ) {
-    let nx = grid.nx as i64;
-    let (band_lo, band_hi) = (iz0 as i64, (iz0 + band.len() / grid.nx) as i64);
+    let nx = grid.nx;
+    let (band_lo, band_hi) = (iz0 as i64, (iz0 + band.len() / nx) as i64);
     for (k, t) in tables.iter().enumerate() {
         let spans = &spans[t.span0..][..t.rows];
-        let (q0x, q0z) = (t.q0x as i64, t.q0z as i64);
+        let q0z = t.q0z as i64;
         for im in &reach[k * per..][..t.images] {
-            for (lo, hi) in im.rows {
-                for iz in lo.max(band_lo)..hi.min(band_hi) {
-                    let a = (((2 * iz + 1 - im.mzj).abs() - q0z) / 2) as usize;
-                    let span = spans[a];
-                    let row = &mut band[(iz - band_lo) as usize * grid.nx..][..grid.nx];
-                    // values[at + a'] is entry a' of the row.
-                    let at = (t.base + span.at as usize) as i64 - span.s as i64;
-                    let (s, e) = (span.s as i64, span.e as i64);
-                    // Right of the centre, node r0 + a' for entry a'.
-                    let (lo, hi) = ((im.r0 + s).max(0), (im.r0 + e).min(nx));
-                    if lo < hi {
-                        forwards(row, values, lo as usize, hi as usize, at - im.r0);
+            let [below, above] = im.rows.map(|(lo, hi)| (lo.max(band_lo), hi.min(band_hi)));
+            // Table rows of the grid rows below the centre (row iz has
+            // |kz| = mzj − 1 − 2 iz) and above it (2 iz + 1 − mzj).
+            let a_of = |kz: i64| (kz - q0z) / 2;
+            let b_rows = (a_of(im.mzj - 1 - 2 * (below.1 - 1)), a_of(im.mzj - 1 - 2 * below.0) + 1);
+            let a_rows = (a_of(2 * above.0 + 1 - im.mzj), a_of(2 * (above.1 - 1) + 1 - im.mzj) + 1);
+            let b_rows = if below.0 < below.1 { b_rows } else { (0, 0) };
+            let a_rows = if above.0 < above.1 { a_rows } else { (0, 0) };
+            let first = if b_rows.0 < b_rows.1 { b_rows.0 } else { a_rows.0 };
+            let first = if a_rows.0 < a_rows.1 { first.min(a_rows.0) } else { first };
+            let last = b_rows.1.max(a_rows.1);
+            for a in first..last {
+                let span = spans[a as usize];
+                let kz = q0z + 2 * a;
+                // The rows below and above, as offsets into the band.
+                let lower = ((im.mzj - 1 - kz) / 2 - band_lo) as usize;
+                let upper = ((im.mzj - 1 + kz) / 2 - band_lo) as usize;
+                match (b_rows.0 <= a && a < b_rows.1, a_rows.0 <= a && a < a_rows.1) {
+                    (true, true) => {
+                        let (low, high) = band.split_at_mut(upper * nx);
+                        let mut rows = [&mut low[lower * nx..][..nx], &mut high[..nx]];
+                        row_chords(&mut rows, t, im, span, values);
                     }
-                    // Left of it, node l0 − a', the centre's column (a' = 0
-                    // when q0x = 0) excluded.
-                    let s_left = s.max(1 - q0x);
-                    let (lo, hi) = ((im.l0 - e + 1).max(0), (im.l0 - s_left + 1).min(nx));
-                    if lo < hi {
-                        backwards(row, values, lo as usize, hi as usize, at + im.l0);
-                    }
+                    (true, false) => row_chords(&mut [&mut band[lower * nx..][..nx]], t, im, span, values),
+                    (false, true) => row_chords(&mut [&mut band[upper * nx..][..nx]], t, im, span, values),
+                    (false, false) => {}
                 }
             }
         }
+    }
+}
+
+/// Adds table row `span` of `t` to the `N` grid rows `rows` for image
+/// `im`: its entries to the right of the centre and, mirrored, to its left
+/// (without the centre's own column twice).
+#[inline(always)]
+fn row_chords<const N: usize>(rows: &mut [&mut [f32]; N], t: &Table, im: &Reach, span: Span, values: &[f32]) {
+    let (nx, q0x) = (rows[0].len() as i64, t.q0x as i64);
+    // values[at + a'] is entry a' of the row.
+    let at = (t.base + span.at as usize) as i64 - span.s as i64;
+    let (s, e) = (span.s as i64, span.e as i64);
+    // Right of the centre, node r0 + a' for entry a'.
+    let (lo, hi) = ((im.r0 + s).max(0), (im.r0 + e).min(nx));
+    if lo < hi {
+        forwards(rows, values, lo as usize, hi as usize, at - im.r0);
+    }
+    // Left of it, node l0 − a', the centre's column (a' = 0 when q0x = 0)
+    // excluded.
+    let s_left = s.max(1 - q0x);
+    let (lo, hi) = ((im.l0 - e + 1).max(0), (im.l0 - s_left + 1).min(nx));
+    if lo < hi {
+        backwards(rows, values, lo as usize, hi as usize, at + im.l0);
     }
 }
 
@@ -358,42 +388,50 @@ fn block(row_len: usize, o: usize, hi: usize) -> (usize, I32x4) {
     (f, I32x4::splat(o as i32).gt(idx).and_not(I32x4::splat(hi as i32).gt(idx)))
 }
 
-/// `row[ix] += values[off + ix]` for `ix` in `lo..hi`.
+/// `row[ix] += values[off + ix]` for `ix` in `lo..hi`, in each of `rows`.
 #[inline(always)]
-fn forwards(row: &mut [f32], values: &[f32], lo: usize, hi: usize, off: i64) {
-    if row.len() < L {
-        for (ix, o) in row.iter_mut().enumerate().take(hi).skip(lo) {
-            *o += values[(off + ix as i64) as usize];
+fn forwards<const N: usize>(rows: &mut [&mut [f32]; N], values: &[f32], lo: usize, hi: usize, off: i64) {
+    let len = rows[0].len();
+    if len < L {
+        for ix in lo..hi {
+            let v = values[(off + ix as i64) as usize];
+            rows.iter_mut().for_each(|r| r[ix] += v);
         }
         return;
     }
     let mut o = lo;
     while o < hi {
-        let (f, on) = block(row.len(), o, hi);
-        let v = F32x4::load(&values[(off + f as i64) as usize..]);
-        let cell = &mut row[f..];
-        F32x4::load(cell).add(v.and(on)).store(cell);
+        let (f, on) = block(len, o, hi);
+        let v = F32x4::load(&values[(off + f as i64) as usize..]).and(on);
+        for r in rows.iter_mut() {
+            let cell = &mut r[f..];
+            F32x4::load(cell).add(v).store(cell);
+        }
         o += L;
     }
 }
 
-/// `row[ix] += values[off − ix]` for `ix` in `lo..hi`.
+/// `row[ix] += values[off − ix]` for `ix` in `lo..hi`, in each of `rows`.
 #[inline(always)]
-fn backwards(row: &mut [f32], values: &[f32], lo: usize, hi: usize, off: i64) {
-    if row.len() < L {
-        for (ix, o) in row.iter_mut().enumerate().take(hi).skip(lo) {
-            *o += values[(off - ix as i64) as usize];
+fn backwards<const N: usize>(rows: &mut [&mut [f32]; N], values: &[f32], lo: usize, hi: usize, off: i64) {
+    let len = rows[0].len();
+    if len < L {
+        for ix in lo..hi {
+            let v = values[(off - ix as i64) as usize];
+            rows.iter_mut().for_each(|r| r[ix] += v);
         }
         return;
     }
     let mut o = lo;
     while o < hi {
-        let (f, on) = block(row.len(), o, hi);
+        let (f, on) = block(len, o, hi);
         // Lanes f..f + 4 read values[off − f − l]: the four from
         // off − f − 3, reversed.
-        let v = F32x4::load(&values[(off - f as i64 - (L as i64 - 1)) as usize..]).reverse();
-        let cell = &mut row[f..];
-        F32x4::load(cell).add(v.and(on)).store(cell);
+        let v = F32x4::load(&values[(off - f as i64 - (L as i64 - 1)) as usize..]).reverse().and(on);
+        for r in rows.iter_mut() {
+            let cell = &mut r[f..];
+            F32x4::load(cell).add(v).store(cell);
+        }
         o += L;
     }
 }
