@@ -30,6 +30,10 @@ pub struct SpatialHash {
     start: Vec<u32>,
     /// Point index of each slot.
     order: Vec<u32>,
+    /// The counting sort's ranges of cubes (their first cubes, then the
+    /// number of cubes) and the first slot of each.
+    bounds: Vec<usize>,
+    offsets: Vec<u32>,
     /// Cube of each point (by point index).
     located: Vec<Located>,
     /// Coordinates and radius of each slot, in slot order.
@@ -67,16 +71,17 @@ struct Located {
 #[inline]
 fn locate(p: [f32; 3], inv_cell: f32, dims: [usize; 3]) -> Located {
     debug_assert!(p.iter().all(|&v| v >= 0.0), "negative coordinate {p:?}");
-    let mut c = [0usize; 3];
+    let mut c = [0u32; 3];
     let mut high = 0u8;
     for (a, v) in p.into_iter().enumerate() {
         let t = v * inv_cell;
-        let i = (t as usize).min(dims[a] - 1);
+        // (u32 conversions: one instruction each way, unlike usize's.)
+        let i = (t as u32).min(dims[a] as u32 - 1);
         c[a] = i;
         high |= ((t - i as f32 >= 0.5) as u8) << a;
     }
-    let linear = (c[2] * dims[1] + c[1]) * dims[0] + c[0];
-    Located { linear: linear as u32, cube: [c[0] as u16, c[1] as u16, c[2] as u16], high }
+    let linear = (c[2] * dims[1] as u32 + c[1]) * dims[0] as u32 + c[0];
+    Located { linear, cube: [c[0] as u16, c[1] as u16, c[2] as u16], high }
 }
 
 /// Smallest cube fraction: cubes are never smaller than this share of the
@@ -133,7 +138,10 @@ impl SpatialHash {
         self.start.clear();
         self.start.resize(cubes + 1, 0);
         // Every point's cube, in parallel; then the counting sort.
-        self.located.clear();
+        // (Columns that are overwritten in full keep their old contents
+        // until then: truncate, not clear, so that resizing them writes
+        // only what they grow by.)
+        self.located.truncate(n);
         self.located.resize(n, Located::default());
         let (inv_cell, dims) = (self.inv_cell, self.dims);
         crate::par::for_chunks_mut(&mut self.located, GATHER_CHUNK, |c, out| {
@@ -143,24 +151,12 @@ impl SpatialHash {
                 *o = locate([x[i], y[i], z[i]], inv_cell, dims);
             }
         });
-        for l in &self.located {
-            self.start[l.linear as usize] += 1;
-        }
-        let mut sum = 0u32;
-        for s in self.start.iter_mut() {
-            sum += *s;
-            *s = sum;
-        }
-        self.order.clear();
+        self.order.truncate(n);
         self.order.resize(n, 0);
-        for i in (0..n).rev() {
-            let c = self.located[i].linear as usize;
-            self.start[c] -= 1;
-            self.order[self.start[c] as usize] = i as u32;
-        }
+        self.counting_sort(cubes);
         let order = &self.order;
         for (dst, src) in [(&mut self.x, x), (&mut self.y, y), (&mut self.z, z), (&mut self.r, r)] {
-            dst.clear();
+            dst.truncate(n);
             dst.resize(n + GUARD_SLOTS, f32::NAN);
             // Random reads (unless the points are stored nearly in cube
             // order): in parallel, so both cores wait on memory at once.
@@ -171,20 +167,90 @@ impl SpatialHash {
             });
         }
         let located = &self.located;
-        self.slot_cube.clear();
+        self.slot_cube.truncate(n);
         self.slot_cube.resize(n, [0; 3]);
         crate::par::for_chunks_mut(&mut self.slot_cube, GATHER_CHUNK, |c, out| {
             for (o, &i) in out.iter_mut().zip(&order[c * GATHER_CHUNK..]) {
                 *o = located[i as usize].cube;
             }
         });
-        self.frac_high.clear();
+        self.frac_high.truncate(n);
         self.frac_high.resize(n, 0);
         crate::par::for_chunks_mut(&mut self.frac_high, GATHER_CHUNK, |c, out| {
             for (o, &i) in out.iter_mut().zip(&order[c * GATHER_CHUNK..]) {
                 *o = located[i as usize].high;
             }
         });
+    }
+
+    /// Fills `start` (zeroed, `cubes + 1` entries) and `order` from
+    /// `located`: a stable counting sort by cube, in parallel over ranges of
+    /// cubes. Each task counts, sums and places only the points of its own
+    /// cubes (reading every point), so the result is the serial sort's
+    /// whatever the ranges. They are cut at the cubes of evenly spaced
+    /// points, which splits the points about evenly when the storage is
+    /// nearly in cube order (see [`crate::merge::Merger::sort_storage`]).
+    fn counting_sort(&mut self, cubes: usize) {
+        let n = self.located.len();
+        let parts = crate::par::threads().min(n.max(1));
+        self.bounds.clear();
+        self.bounds.push(0);
+        for t in 1..parts {
+            let k = (self.located[n * t / parts].linear as usize).clamp(self.bounds[t - 1], cubes);
+            self.bounds.push(k);
+        }
+        self.bounds.push(cubes);
+        let (located, bounds) = (&self.located, &self.bounds);
+        // Per range: counts, then running sums (each range's end is its
+        // point count).
+        crate::par::for_parts_mut(
+            &mut self.start[..cubes],
+            parts,
+            |t| bounds[t + 1],
+            |t, start| {
+                let k0 = bounds[t];
+                for l in located {
+                    if let Some(c) = (l.linear as usize).checked_sub(k0).filter(|&c| c < start.len()) {
+                        start[c] += 1;
+                    }
+                }
+                let mut sum = 0u32;
+                for s in start.iter_mut() {
+                    sum += *s;
+                    *s = sum;
+                }
+            },
+        );
+        // Where each range's points begin.
+        self.offsets.clear();
+        let mut at = 0u32;
+        for t in 0..parts {
+            self.offsets.push(at);
+            if bounds[t + 1] > bounds[t] {
+                at += self.start[bounds[t + 1] - 1];
+            }
+        }
+        let offsets = &self.offsets;
+        // Per range: its points placed in reverse, so each cube's slots
+        // hold increasing point indices, then its starts made global.
+        crate::par::for_parts_mut2(
+            &mut self.start[..cubes],
+            &mut self.order,
+            parts,
+            |t| bounds[t + 1],
+            |t| offsets.get(t + 1).map_or(n, |&o| o as usize),
+            |t, start, order| {
+                let k0 = bounds[t];
+                for (i, l) in located.iter().enumerate().rev() {
+                    if let Some(c) = (l.linear as usize).checked_sub(k0).filter(|&c| c < start.len()) {
+                        start[c] -= 1;
+                        order[start[c] as usize] = i as u32;
+                    }
+                }
+                start.iter_mut().for_each(|s| *s += offsets[t]);
+            },
+        );
+        self.start[cubes] = n as u32;
     }
 
     #[inline]
@@ -232,18 +298,29 @@ impl SpatialHash {
         (runs, count)
     }
 
-    /// The runs of [`SpatialHash::near_runs`] as exactly four `a..b`,
-    /// without branches: at the grid's border, where a neighbour cube is
-    /// clamped onto the point's own, a run may appear twice. For tests
-    /// whose answer does not change when a slot is seen twice.
+    /// The slots after s in the 2 × 2 × 2 cubes nearest to slot s's point,
+    /// as runs `a..b` (the first `count` entries): the rest of s's row of
+    /// x-adjacent cubes from slot s + 1, and the rows that come after it
+    /// (cube rows are in z, then y order). A superset of the later points
+    /// within half a cube of it, each slot once. Found without branches.
     #[inline(always)]
-    pub fn near_runs_repeating(&self, s: usize) -> [(u32, u32); 4] {
-        let [(x0, x1), (y0, y1), (z0, z1)] = self.near_ranges(s);
+    pub fn near_runs_after(&self, s: usize) -> ([(u32, u32); 4], usize) {
+        let [(x0, x1), (y0, y1), (_, z1)] = self.near_ranges(s);
+        let c = self.slot_cube[s].map(usize::from);
         let run = |cy: usize, cz: usize| {
             let row = self.linear([0, cy, cz]);
             (self.start[row + x0], self.start[row + x1 + 1])
         };
-        [run(y0, z0), run(y1, z0), run(y0, z1), run(y1, z1)]
+        let own = run(c[1], c[2]);
+        let mut runs = [((s + 1) as u32, own.1), run(y1, c[2]), run(y0, z1), run(y1, z1)];
+        let (y_after, z_after) = ((y1 > c[1]) as usize, (z1 > c[2]) as usize);
+        // Row (y1, cz) is second if it comes after; the rows at z1 follow.
+        let count = 1 + y_after + z_after * (1 + (y1 > y0) as usize);
+        let z_first = runs[2];
+        runs[1 + y_after] = z_first;
+        let z_second = runs[3];
+        runs[2 + y_after] = z_second;
+        (runs, count)
     }
 
     /// Calls `f(t)` for every slot t of [`SpatialHash::near_runs`]. Stops
@@ -311,6 +388,39 @@ impl SpatialHash {
 mod tests {
     use super::*;
     use crate::rng::Pcg32;
+
+    #[test]
+    fn the_runs_after_a_slot_hold_every_later_near_point_once() {
+        // A cloud, and a flat one (one layer of cubes along y), so that
+        // rows clamped at the borders are exercised.
+        for flat in [false, true] {
+            let mut rng = Pcg32::new(4, flat as u64);
+            let n = 600;
+            let x: Vec<f32> = (0..n).map(|_| rng.range_f32(0.0, 0.1)).collect();
+            let y: Vec<f32> = (0..n).map(|_| if flat { 0.0 } else { rng.range_f32(0.0, 0.1) }).collect();
+            let z: Vec<f32> = (0..n).map(|_| rng.range_f32(0.0, 0.1)).collect();
+            let mut h = SpatialHash::default();
+            h.build(&x, &y, &z, &vec![0.0; n], [0.1, if flat { 0.0 } else { 0.1 }, 0.1], 0.012);
+            let cell = h.cell();
+            for s in 0..n {
+                let mut seen = vec![0u32; n];
+                let (runs, count) = h.near_runs_after(s);
+                for &(a, b) in &runs[..count] {
+                    assert!(a as usize > s || a >= b, "a run from {a} is not after {s}");
+                    seen[a as usize..b as usize].iter_mut().for_each(|v| *v += 1);
+                }
+                let p = h.slot(s).0;
+                for (t, &seen) in seen.iter().enumerate() {
+                    let q = h.slot(t).0;
+                    let d2 = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2);
+                    assert!(seen <= 1, "slot {t} seen {seen} times from {s}");
+                    if t > s && d2 <= 0.25 * cell * cell {
+                        assert_eq!(seen, 1, "slot {t} near {s} (flat: {flat}) missed");
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn every_near_point_is_visited_once() {

@@ -45,20 +45,54 @@ struct Extents {
     extent: [f32; 3],
 }
 
+/// One chunk's share of [`Extents`]: the sum of its radii, the largest
+/// radius, and the largest x, y, z, then the largest radius not above the
+/// limit.
+#[derive(Clone, Copy, Debug, Default)]
+struct ExtentPart {
+    sum: f64,
+    r_max: f32,
+    extent: [f32; 3],
+    r_cut: f32,
+}
+
+/// Bubbles per chunk of [`Extents::of`]: fixed, so the mean's rounding does
+/// not depend on the thread count.
+const EXTENT_CHUNK: usize = 16_384;
+
 impl Extents {
-    /// Two passes: sums and maxima together, then r_cut.
-    fn of(b: &Bubbles) -> Extents {
+    /// Two parallel passes over fixed chunks: sums and maxima together,
+    /// then r_cut; the chunks' sums are added in chunk order.
+    fn of(b: &Bubbles, parts: &mut Vec<ExtentPart>) -> Extents {
         if b.is_empty() {
             return Extents { r_cut: 0.0, r_max: 0.0, extent: [0.0; 3] };
         }
+        let n = b.len();
+        parts.clear();
+        parts.resize(n.div_ceil(EXTENT_CHUNK), ExtentPart::default());
+        crate::par::for_chunks_mut(parts, 1, |c, part| {
+            let p = &mut part[0];
+            let r = c * EXTENT_CHUNK..((c + 1) * EXTENT_CHUNK).min(n);
+            for (((&x, &y), &z), &r) in
+                b.x[r.clone()].iter().zip(&b.y[r.clone()]).zip(&b.z[r.clone()]).zip(&b.radius[r])
+            {
+                p.sum += r as f64;
+                p.r_max = p.r_max.max(r);
+                p.extent = [p.extent[0].max(x), p.extent[1].max(y), p.extent[2].max(z)];
+            }
+        });
         let (mut sum, mut r_max, mut extent) = (0.0f64, 0.0f32, [0.0f32; 3]);
-        for (((&x, &y), &z), &r) in b.x.iter().zip(&b.y).zip(&b.z).zip(&b.radius) {
-            sum += r as f64;
-            r_max = r_max.max(r);
-            extent = [extent[0].max(x), extent[1].max(y), extent[2].max(z)];
+        for p in parts.iter() {
+            sum += p.sum;
+            r_max = r_max.max(p.r_max);
+            extent = [0, 1, 2].map(|a| extent[a].max(p.extent[a]));
         }
-        let limit = SMALL_RADIUS_FACTOR * (sum / b.len() as f64) as f32;
-        let r_cut = b.radius.iter().copied().filter(|&r| r <= limit).fold(0.0, f32::max);
+        let limit = SMALL_RADIUS_FACTOR * (sum / n as f64) as f32;
+        crate::par::for_chunks_mut(parts, 1, |c, part| {
+            let r = c * EXTENT_CHUNK..((c + 1) * EXTENT_CHUNK).min(n);
+            part[0].r_cut = b.radius[r].iter().copied().filter(|&r| r <= limit).fold(0.0, f32::max);
+        });
+        let r_cut = parts.iter().fold(0.0, |m, p| p.r_cut.max(m));
         Extents { r_cut, r_max, extent }
     }
 }
@@ -102,10 +136,12 @@ fn owned_pairs(
 fn owns_small_pair(hash: &SpatialHash, r_cut: f32, s: usize) -> bool {
     let probe = Probe::new(hash, r_cut, s);
     let mut hit = I32x4::splat(0);
-    // One vector per run whatever its length (most runs hold a slot or
-    // two), then one per further four slots; a run seen twice at the
-    // border changes nothing.
-    for (a, b) in hash.near_runs_repeating(s) {
+    // Only the runs that may hold later slots (half the 2 × 2 × 2 cubes on
+    // average, [`SpatialHash::near_runs_after`]); one vector per run
+    // whatever its length (most runs hold a slot or two), then one per
+    // further four slots.
+    let (runs, count) = hash.near_runs_after(s);
+    for &(a, b) in &runs[..count] {
         let (end, mut t) = (I32x4::splat(b as i32), a as usize);
         loop {
             let (idx, rt, touch) = probe.touching(hash, t);
@@ -200,6 +236,8 @@ pub struct Merger {
     members: Vec<(u32, u32, u32)>,
     /// Scratch columns for [`Merger::sort_storage`].
     scratch: Scratch,
+    /// Per-chunk shares of [`Extents::of`].
+    extent_parts: Vec<ExtentPart>,
 }
 
 /// One spare column per element type, swapped with the bubble columns as
@@ -214,7 +252,8 @@ struct Scratch {
 /// Reorders `v` into `order` (`v'[k] = v[order[k]]`), through `scratch`, in
 /// parallel chunks.
 fn gather<T: Copy + Default + Send + Sync>(v: &mut Vec<T>, order: &[u32], scratch: &mut Vec<T>) {
-    scratch.clear();
+    // Overwritten in full: truncate, so that only growth is written twice.
+    scratch.truncate(order.len());
     scratch.resize(order.len(), T::default());
     let src = &v[..];
     crate::par::for_chunks_mut(scratch, GATHER_CHUNK, |c, out| {
@@ -242,7 +281,7 @@ impl Merger {
     /// Builds the spatial hash over `b` with cubes over 4 r_cut (see
     /// [`Extents`]); returns r_cut and r_max.
     fn build_hash(&mut self, b: &Bubbles) -> (f32, f32) {
-        let e = Extents::of(b);
+        let e = Extents::of(b, &mut self.extent_parts);
         // Small pairs touch within r_i + r_j ≤ 2 r_cut, under half a cube
         // (with a margin for rounding at the half-cube test).
         let cell = (CELL_PER_R_CUT * e.r_cut).max(MIN_CELL);
@@ -294,7 +333,8 @@ impl Merger {
             }
             MergeMethod::Hash => {
                 let (r_cut, r_max) = self.build_hash(b);
-                self.flags.clear();
+                // Overwritten in full by pass 1.
+                self.flags.truncate(n);
                 self.flags.resize(n, 0);
                 let hash = &self.hash;
                 // Pass 1 (parallel, in slot order): which slots own a pair.

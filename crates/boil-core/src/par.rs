@@ -93,54 +93,88 @@ where
     E: Fn(usize) -> usize + Sync,
     F: Fn(usize, &mut [T]) + Sync + Send,
 {
-    /// Runs parts `lo..hi` of `data` (which starts at part `lo`'s start
-    /// `start`) one after the other.
-    fn serial<T, E: Fn(usize) -> usize, F: Fn(usize, &mut [T])>(
-        mut data: &mut [T],
+    for_parts_mut2(data, &mut [(); 0], parts, end, |_| 0, |k, part, _| f(k, part));
+}
+
+/// [`for_parts_mut`] over two slices at once: `f(k, a_part, b_part)` with
+/// part `k` of `a` ending at `end_a(k)` and part `k` of `b` at `end_b(k)`.
+pub(crate) fn for_parts_mut2<A, B, EA, EB, F>(
+    a: &mut [A],
+    b: &mut [B],
+    parts: usize,
+    end_a: EA,
+    end_b: EB,
+    f: F,
+) where
+    A: Send,
+    B: Send,
+    EA: Fn(usize) -> usize + Sync,
+    EB: Fn(usize) -> usize + Sync,
+    F: Fn(usize, &mut [A], &mut [B]) + Sync + Send,
+{
+    /// The two slices' parts `lo..hi`, starting at `start` in each, and
+    /// how each part ends.
+    struct Parts<'a, A, B> {
+        a: &'a mut [A],
+        b: &'a mut [B],
         lo: usize,
         hi: usize,
-        mut start: usize,
-        end: &E,
-        f: &F,
-    ) {
-        for k in lo..hi {
-            let (part, rest) = std::mem::take(&mut data).split_at_mut(end(k) - start);
-            f(k, part);
-            data = rest;
-            start = end(k);
+        start: (usize, usize),
+    }
+
+    impl<'a, A, B> Parts<'a, A, B> {
+        /// Runs the parts one after the other.
+        fn serial(self, end: &impl Fn(usize) -> (usize, usize), f: &impl Fn(usize, &mut [A], &mut [B])) {
+            let (mut a, mut b, mut start) = (self.a, self.b, self.start);
+            for k in self.lo..self.hi {
+                let e = end(k);
+                let (pa, ra) = std::mem::take(&mut a).split_at_mut(e.0 - start.0);
+                let (pb, rb) = std::mem::take(&mut b).split_at_mut(e.1 - start.1);
+                f(k, pa, pb);
+                (a, b, start) = (ra, rb, e);
+            }
+        }
+
+        /// Splits off the parts from `mid` on.
+        #[cfg(feature = "parallel")]
+        fn split(self, mid: usize, end: &impl Fn(usize) -> (usize, usize)) -> (Self, Self) {
+            let cut = end(mid - 1);
+            let (a0, a1) = self.a.split_at_mut(cut.0 - self.start.0);
+            let (b0, b1) = self.b.split_at_mut(cut.1 - self.start.1);
+            (
+                Parts { a: a0, b: b0, lo: self.lo, hi: mid, start: self.start },
+                Parts { a: a1, b: b1, lo: mid, hi: self.hi, start: cut },
+            )
         }
     }
-    let total = if parts == 0 { 0 } else { end(parts - 1) };
-    let data = &mut data[..total];
+
+    let end = |k: usize| (end_a(k), end_b(k));
+    let total = if parts == 0 { (0, 0) } else { end(parts - 1) };
+    let all = Parts { a: &mut a[..total.0], b: &mut b[..total.1], lo: 0, hi: parts, start: (0, 0) };
     #[cfg(feature = "parallel")]
     {
-        /// Splits parts `lo..hi` in halves down to `grain` parts per task.
-        #[allow(clippy::too_many_arguments)]
-        fn split<T: Send, E: Fn(usize) -> usize + Sync, F: Fn(usize, &mut [T]) + Sync>(
-            data: &mut [T],
-            lo: usize,
-            hi: usize,
-            start: usize,
+        /// Halves the parts down to `grain` per task.
+        fn go<A: Send, B: Send>(
+            p: Parts<'_, A, B>,
             grain: usize,
-            end: &E,
-            f: &F,
+            end: &(impl Fn(usize) -> (usize, usize) + Sync),
+            f: &(impl Fn(usize, &mut [A], &mut [B]) + Sync),
         ) {
-            if hi - lo <= grain {
-                return serial(data, lo, hi, start, end, f);
+            if p.hi - p.lo <= grain {
+                return p.serial(end, f);
             }
-            let mid = lo + (hi - lo) / 2;
-            let cut = end(mid - 1);
-            let (a, b) = data.split_at_mut(cut - start);
-            rayon::join(|| split(a, lo, mid, start, grain, end, f), || split(b, mid, hi, cut, grain, end, f));
+            let mid = p.lo + (p.hi - p.lo) / 2;
+            let (left, right) = p.split(mid, end);
+            rayon::join(|| go(left, grain, end, f), || go(right, grain, end, f));
         }
         /// Tasks per worker thread, for load balance.
         const TASKS_PER_THREAD: usize = 8;
         let grain = parts.div_ceil(threads() * TASKS_PER_THREAD).max(1);
-        split(data, 0, parts, 0, grain, &end, &f);
+        go(all, grain, &end, &f);
     }
     #[cfg(not(feature = "parallel"))]
     {
-        serial(data, 0, parts, 0, &end, &f);
+        all.serial(&end, &f);
     }
 }
 
