@@ -173,7 +173,9 @@ impl WaveSum {
                 base += last.at as usize + last.len();
             }
         }
-        self.values.clear();
+        // Every value is written below (the guards need only be there):
+        // truncate, not clear, so that only growth is written twice.
+        self.values.truncate(base + GUARD);
         self.values.resize(base + GUARD, 0.0);
         // The values, one task per few waves.
         let (tables, spans) = (&self.tables, &self.spans);
