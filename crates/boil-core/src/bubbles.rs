@@ -45,6 +45,8 @@ pub struct Bubbles {
     pub id: Vec<u32>,
     /// Removal mask: 1 = drop at the next [`Bubbles::compact`].
     pub kill: Vec<u8>,
+    /// Scratch of [`Bubbles::compact`]: the runs of bubbles it keeps.
+    kept: Vec<(usize, usize)>,
 }
 
 /// Constants of the motion law, derived once per step from the scene.
@@ -109,6 +111,7 @@ impl Bubbles {
             phase: Vec::with_capacity(cap),
             id: Vec::with_capacity(cap),
             kill: Vec::with_capacity(cap),
+            kept: Vec::new(),
         }
     }
 
@@ -235,32 +238,43 @@ impl Bubbles {
     }
 
     /// Drops the bubbles marked in `kill`, keeping the others in order.
+    /// The runs of kept bubbles are found once (eight mask bytes at a
+    /// time: few bubbles go per step), then each column moves them down.
     pub fn compact(&mut self) {
         let n = self.len();
-        let mut w = 0;
-        for r in 0..n {
-            if self.kill[r] != 0 {
+        let (kill, kept) = (&self.kill, &mut self.kept);
+        kept.clear();
+        let (mut from, mut i) = (0, 0);
+        while i < n {
+            if i + 8 <= n && kill[i..i + 8] == [0; 8] {
+                i += 8;
                 continue;
             }
-            if w != r {
-                self.x[w] = self.x[r];
-                self.y[w] = self.y[r];
-                self.z[w] = self.z[r];
-                self.vx[w] = self.vx[r];
-                self.vy[w] = self.vy[r];
-                self.vz[w] = self.vz[r];
-                self.radius[w] = self.radius[r];
-                self.size[w] = self.size[r];
-                self.cbrt_size[w] = self.cbrt_size[r];
-                self.temp[w] = self.temp[r];
-                self.age[w] = self.age[r];
-                self.phase[w] = self.phase[r];
-                self.id[w] = self.id[r];
+            if kill[i] != 0 {
+                if from < i {
+                    kept.push((from, i));
+                }
+                from = i + 1;
             }
-            self.kill[w] = 0;
-            w += 1;
+            i += 1;
         }
-        self.truncate(w);
+        if from < n {
+            kept.push((from, n));
+        }
+        let kept = &self.kept[..];
+        for col in [&mut self.x, &mut self.y, &mut self.z, &mut self.vx, &mut self.vy, &mut self.vz] {
+            compact_column(col, kept);
+        }
+        for col in [&mut self.radius, &mut self.cbrt_size, &mut self.temp, &mut self.age] {
+            compact_column(col, kept);
+        }
+        compact_column(&mut self.size, kept);
+        compact_column(&mut self.id, kept);
+        let w = compact_column(&mut self.phase, kept);
+        // (Splitting the columns over two threads measured no faster: the
+        // moves are bound by memory.)
+        self.kill.truncate(w);
+        self.kill.fill(0);
     }
 
     fn truncate(&mut self, n: usize) {
@@ -343,6 +357,20 @@ fn integrate_one(
     *age += m.dt;
 }
 
+/// Moves the runs `kept` of `col` to its front, in order, and truncates it
+/// to them; returns the new length.
+fn compact_column<T: Copy>(col: &mut Vec<T>, kept: &[(usize, usize)]) -> usize {
+    let mut w = 0;
+    for &(a, b) in kept {
+        if a != w {
+            col.copy_within(a..b, w);
+        }
+        w += b - a;
+    }
+    col.truncate(w);
+    w
+}
+
 /// Keeps a coordinate `c` of a bubble of radius `r` inside \[0, extent\].
 #[inline]
 fn wall(c: &mut f32, v: &mut f32, r: f32, extent: f32) {
@@ -353,5 +381,65 @@ fn wall(c: &mut f32, v: &mut f32, r: f32, extent: f32) {
     } else if *c > hi {
         *c = hi;
         *v = v.min(0.0);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::Pcg32;
+
+    #[test]
+    fn compact_keeps_the_unmarked_bubbles_in_order() {
+        let m = Motion::new(&crate::Scene::default());
+        let mut rng = Pcg32::new(3, 3);
+        // No mark, all marked, the ends, runs across 8-byte words, and
+        // sparse and dense random masks.
+        let n = 203;
+        let mut masks: Vec<Vec<u8>> = vec![vec![0; n], vec![1; n]];
+        masks.push((0..n).map(|i| (i == 0 || i == n - 1) as u8).collect());
+        masks.push((0..n).map(|i| (5..21).contains(&i) as u8 | (i % 8 == 7) as u8).collect());
+        for p in [0.01f32, 0.3, 0.9] {
+            masks.push((0..n).map(|_| (rng.next_f32() < p) as u8).collect());
+        }
+        for mask in masks {
+            let mut b = Bubbles::with_capacity(n);
+            for i in 0..n {
+                b.push(
+                    &m,
+                    [i as f32 * 1e-4, 0.0, 0.01],
+                    1 + i as u32,
+                    100.0 + i as f32,
+                    (i % 2) as u8,
+                    i as u32,
+                );
+                b.vx[i] = i as f32;
+                b.age[i] = 2.0 * i as f32;
+            }
+            b.kill.copy_from_slice(&mask);
+            b.compact();
+            let want: Vec<u32> = (0..n as u32).filter(|&i| mask[i as usize] == 0).collect();
+            assert_eq!(b.id, want);
+            assert_eq!(b.len(), want.len());
+            for (k, &i) in want.iter().enumerate() {
+                assert_eq!(
+                    (b.size[k], b.vx[k], b.age[k], b.phase[k]),
+                    (1 + i, i as f32, 2.0 * i as f32, (i % 2) as u8)
+                );
+                assert_eq!(b.x[k], i as f32 * 1e-4);
+            }
+            assert!(b.kill.iter().all(|&k| k == 0) && b.kill.len() == want.len());
+            assert!([
+                b.y.len(),
+                b.z.len(),
+                b.vy.len(),
+                b.vz.len(),
+                b.radius.len(),
+                b.cbrt_size.len(),
+                b.temp.len()
+            ]
+            .iter()
+            .all(|&l| l == want.len()));
+        }
     }
 }
