@@ -190,7 +190,9 @@ impl WaveSum {
             },
         );
         // The grid, in one band of rows per thread: more bands measured
-        // slower, each going through every wave's images.
+        // slower (on one thread, 2 bands 9 % and 4 bands 19 % more work),
+        // as a ring's rows below and above its centre, added together,
+        // fall more often into different bands.
         let rows = grid.nz.div_ceil(par::threads()).max(1);
         let (reach, values) = (&self.reach, &self.values[..]);
         par::for_chunks_mut(out, rows * grid.nx, |band, chunk| {
@@ -327,6 +329,9 @@ fn add_band(
         let q0z = t.q0z as i64;
         for im in &reach[k * per..][..t.images] {
             let [below, above] = im.rows.map(|(lo, hi)| (lo.max(band_lo), hi.min(band_hi)));
+            if below.0 >= below.1 && above.0 >= above.1 {
+                continue;
+            }
             // Table rows of the grid rows below the centre (row iz has
             // |kz| = mzj − 1 − 2 iz) and above it (2 iz + 1 − mzj).
             let a_of = |kz: i64| (kz - q0z) / 2;
