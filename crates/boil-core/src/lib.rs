@@ -26,8 +26,8 @@
 //! [`scene`] parameters and validation, [`floor`] §3.1 heating and diffusion,
 //! [`bubbles`] §3.2 particles and motion, [`hash`] the spatial hash,
 //! [`merge`] §3.2.2 merging, [`nucleation`] where generated vapour goes,
-//! [`waves`] §4.1 ring waves, [`reflect`] wall
-//! images, [`surface`] §4 height grid and bubble effect, [`bspline`] §4.3
+//! [`waves`] §4.1 ring waves (summed by the private `wave_sum`: one table
+//! per ring, added for every image), [`reflect`] wall images, [`surface`] §4 height grid and bubble effect, [`bspline`] §4.3
 //! up-sampling, [`sim`] the step, [`stats`] counters and timers.
 #![warn(missing_docs)]
 
