@@ -6,7 +6,10 @@
 //! half-width `w = k_w ∛(s/τ)` \[m\]. At distance d \[m\] from its centre it
 //! displaces the surface by `h sin(π (d − R) / w)` for `|d − R| < w` and
 //! nothing elsewhere: a trough inside the ring radius, a crest outside.
-//! Walls reflect it by the method of images ([`crate::reflect`]).
+//! Walls reflect it by the method of images ([`crate::reflect`]). On the
+//! grid, a ring is centred on the half-node lattice point nearest its centre
+//! ([`half_node`]), so that its nodes pair up across the centre
+//! ([`WaveSum::accumulate`]).
 //!
 //! Storage is struct-of-arrays ([`Waves`]); retirement compacts in place,
 //! keeping the survivors' order, without allocating.
@@ -21,7 +24,8 @@ pub use crate::wave_sum::WaveSum;
 /// How ring waves are summed onto the surface grid.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum WaveMethod {
-    /// Only the nodes inside each ring's annulus, row by row (fast).
+    /// Each ring's annulus evaluated once per quarter into a table, whose
+    /// rows are then added to the grid for every image (fast).
     #[default]
     Annulus,
     /// Every node for every wave and image (the naive reference).
