@@ -191,7 +191,10 @@ pub(crate) fn ring_of(w: &Waves, k: usize) -> Ring {
 /// assert_eq!(half_node(-0.04, 0.1), -1);
 /// ```
 pub fn half_node(x: f32, spacing: f32) -> i64 {
-    (x as f64 / (0.5 * spacing as f64)).round() as i64
+    // Clamped so that image arithmetic cannot overflow: a centre 2⁴⁰ half
+    // spacings away reaches no node of any grid a scene allows.
+    const FAR: f64 = (1u64 << 40) as f64;
+    (x as f64 / (0.5 * spacing as f64)).round().clamp(-FAR, FAR) as i64
 }
 
 /// Adds every wave's ring profile, with wall images up to `order`, to `out`
@@ -447,6 +450,21 @@ mod tests {
             }
             assert!(pairs > 100, "the ring should cover many mirrored nodes, got {pairs}");
         }
+    }
+
+    #[test]
+    fn a_centre_far_outside_the_grid_is_harmless() {
+        let p = params();
+        let c = container(0.24, 0.24);
+        let grid = Grid::over(&c, 40, 40);
+        let mut w = Waves::default();
+        for x in [1e30f32, -1e30, f32::MAX, 3.0e9] {
+            w.spawn(x, 0.1, 50, &p);
+        }
+        w.spawn(0.1, 0.1, 50, &p);
+        let (fast, slow) = (run(&w, 3, &grid, WaveMethod::Annulus), run(&w, 3, &grid, WaveMethod::EveryNode));
+        assert!(fast.iter().zip(&slow).all(|(a, b)| a.to_bits() == b.to_bits()));
+        assert!(fast.iter().any(|&v| v != 0.0));
     }
 
     #[test]
