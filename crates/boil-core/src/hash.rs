@@ -16,6 +16,8 @@
 //! lie within `layers` cubes along each axis. See [`crate::merge`] for how
 //! the cell follows the radii.
 
+use crate::par::{self, GATHER_CHUNK};
+
 /// Cubes per point at most: the cell grows when the requested one would
 /// make more, so a sparse cloud never allocates a huge table.
 pub const MAX_CUBES_PER_POINT: f32 = 2.0;
@@ -52,9 +54,6 @@ pub struct SpatialHash {
 /// of four slots starting at any slot can be loaded; every comparison with
 /// them is false.
 pub const GUARD_SLOTS: usize = 4;
-
-/// Slots per parallel task of the gathers into slot order.
-const GATHER_CHUNK: usize = 16_384;
 
 /// A point's cube: its linear index, its coordinates, and its half-cube
 /// bits (bit k set in the upper half along axis k).
@@ -144,7 +143,7 @@ impl SpatialHash {
         self.located.truncate(n);
         self.located.resize(n, Located::default());
         let (inv_cell, dims) = (self.inv_cell, self.dims);
-        crate::par::for_chunks_mut(&mut self.located, GATHER_CHUNK, |c, out| {
+        par::for_chunks_mut(&mut self.located, GATHER_CHUNK, |c, out| {
             let base = c * GATHER_CHUNK;
             for (k, o) in out.iter_mut().enumerate() {
                 let i = base + k;
@@ -158,29 +157,16 @@ impl SpatialHash {
         for (dst, src) in [(&mut self.x, x), (&mut self.y, y), (&mut self.z, z), (&mut self.r, r)] {
             dst.truncate(n);
             dst.resize(n + GUARD_SLOTS, f32::NAN);
-            // Random reads (unless the points are stored nearly in cube
-            // order): in parallel, so both cores wait on memory at once.
-            crate::par::for_chunks_mut(&mut dst[..n], GATHER_CHUNK, |c, out| {
-                for (o, &i) in out.iter_mut().zip(&order[c * GATHER_CHUNK..]) {
-                    *o = src[i as usize];
-                }
-            });
+            // Random reads, unless the points are stored nearly in cube order.
+            par::gather(&mut dst[..n], order, |i| src[i]);
         }
         let located = &self.located;
         self.slot_cube.truncate(n);
         self.slot_cube.resize(n, [0; 3]);
-        crate::par::for_chunks_mut(&mut self.slot_cube, GATHER_CHUNK, |c, out| {
-            for (o, &i) in out.iter_mut().zip(&order[c * GATHER_CHUNK..]) {
-                *o = located[i as usize].cube;
-            }
-        });
+        par::gather(&mut self.slot_cube, order, |i| located[i].cube);
         self.frac_high.truncate(n);
         self.frac_high.resize(n, 0);
-        crate::par::for_chunks_mut(&mut self.frac_high, GATHER_CHUNK, |c, out| {
-            for (o, &i) in out.iter_mut().zip(&order[c * GATHER_CHUNK..]) {
-                *o = located[i as usize].high;
-            }
-        });
+        par::gather(&mut self.frac_high, order, |i| located[i].high);
     }
 
     /// Fills `start` (zeroed, `cubes + 1` entries) and `order` from
@@ -192,7 +178,7 @@ impl SpatialHash {
     /// nearly in cube order (see [`crate::merge::Merger::sort_storage`]).
     fn counting_sort(&mut self, cubes: usize) {
         let n = self.located.len();
-        let parts = crate::par::threads().min(n.max(1));
+        let parts = par::threads().min(n.max(1));
         self.bounds.clear();
         self.bounds.push(0);
         for t in 1..parts {
@@ -203,7 +189,7 @@ impl SpatialHash {
         let (located, bounds) = (&self.located, &self.bounds);
         // Per range: counts, then running sums (each range's end is its
         // point count).
-        crate::par::for_parts_mut(
+        par::for_parts_mut(
             &mut self.start[..cubes],
             parts,
             |t| bounds[t + 1],
@@ -233,7 +219,7 @@ impl SpatialHash {
         let offsets = &self.offsets;
         // Per range: its points placed in reverse, so each cube's slots
         // hold increasing point indices, then its starts made global.
-        crate::par::for_parts_mut2(
+        par::for_parts_mut2(
             &mut self.start[..cubes],
             &mut self.order,
             parts,

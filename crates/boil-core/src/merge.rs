@@ -256,16 +256,9 @@ fn gather<T: Copy + Default + Send + Sync>(v: &mut Vec<T>, order: &[u32], scratc
     scratch.truncate(order.len());
     scratch.resize(order.len(), T::default());
     let src = &v[..];
-    crate::par::for_chunks_mut(scratch, GATHER_CHUNK, |c, out| {
-        for (o, &i) in out.iter_mut().zip(&order[c * GATHER_CHUNK..]) {
-            *o = src[i as usize];
-        }
-    });
+    crate::par::gather(scratch, order, |i| src[i]);
     std::mem::swap(v, scratch);
 }
-
-/// Bubbles per parallel task of [`gather`].
-const GATHER_CHUNK: usize = 16_384;
 
 /// Whether bubbles i and j touch: |p_i − p_j| ≤ r_i + r_j.
 #[inline]

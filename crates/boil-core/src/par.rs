@@ -70,6 +70,25 @@ where
     }
 }
 
+/// Items per parallel task of [`gather`] and the like.
+pub(crate) const GATHER_CHUNK: usize = 16_384;
+
+/// `out[k] = get(order[k])` for every `k` (a gather into `order`'s order),
+/// in parallel chunks of [`GATHER_CHUNK`] when the `parallel` feature is
+/// on: random reads, so that every core waits on memory at once.
+pub(crate) fn gather<T, G>(out: &mut [T], order: &[u32], get: G)
+where
+    T: Send,
+    G: Fn(usize) -> T + Sync + Send,
+{
+    debug_assert!(order.len() >= out.len());
+    for_chunks_mut(out, GATHER_CHUNK, |c, out| {
+        for (o, &i) in out.iter_mut().zip(&order[c * GATHER_CHUNK..]) {
+            *o = get(i as usize);
+        }
+    });
+}
+
 /// Number of worker threads the parallel loops may use (1 without the
 /// `parallel` feature). Used to size chunks, never to shape results.
 pub(crate) fn threads() -> usize {

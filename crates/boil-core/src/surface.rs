@@ -69,8 +69,9 @@ pub fn node_coord(i: usize, spacing: f32) -> f32 {
 
 /// Relative padding of every conservative node range (annuli, disks): a
 /// range built from a radius `ρ` around a centre `c` uses
-/// `ρ + RANGE_PAD (|c| + ρ)`. It is 80 f32 ulps of the coordinates
-/// involved, far above the few ulps by which the per-node test (`sqrt`,
+/// `ρ + RANGE_PAD (|c| + ρ)` (the ring annuli, whose node offsets are exact
+/// lattice multiples, `ρ + RANGE_PAD ρ`). It is 80 f32 ulps of the
+/// coordinates involved, far above the few ulps by which the per-node test (`sqrt`,
 /// products, differences) and the range arithmetic can disagree, so a range
 /// never misses a node that its test accepts; it widens a range by
 /// micrometres, not by nodes.
