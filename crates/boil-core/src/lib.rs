@@ -27,7 +27,8 @@
 //! [`bubbles`] §3.2 particles and motion, [`hash`] the spatial hash,
 //! [`merge`] §3.2.2 merging, [`nucleation`] where generated vapour goes,
 //! [`waves`] §4.1 ring waves (summed by the private `wave_sum`: one table
-//! per ring, added for every image), [`reflect`] wall images, [`surface`] §4 height grid and bubble effect, [`bspline`] §4.3
+//! per ring, added to the ghost grid and folded back), [`reflect`] walls
+//! (ghost cells and images), [`surface`] §4 height grid and bubble effect, [`bspline`] §4.3
 //! up-sampling, [`sim`] the step, [`stats`] counters and timers.
 #![warn(missing_docs)]
 

@@ -14,8 +14,11 @@
 //! images including the original. Order 1 is the paper's ring of ghost
 //! cells (walls and corners); order 0 is no reflection.
 //!
-//! [`fold_ghost_cells`] is the paper's formulation, kept as the reference the
-//! tests compare the images against.
+//! The wave sum works on the ghost grid itself ([`fold_index`], as the paper
+//! does; `WaveSum::accumulate` in [`crate::waves`]), which adds each ring
+//! once, however many walls it crosses. [`fold_ghost_cells`] is the paper's
+//! fold, written out literally for the tests; the images give
+//! [`max_image_distance`], which decides when a ring has left for good.
 
 use crate::scene::Container;
 use crate::surface::Grid;
@@ -310,6 +313,33 @@ mod tests {
         out
     }
 
+    /// The method of images, independently: every node, every ring and
+    /// every image centre ([`image_centre`] of the lattice centre), in f64.
+    fn images_f64(w: &Waves, grid: &Grid, c: &Container, order: u32) -> Vec<f32> {
+        let mut out = vec![0.0f32; grid.len()];
+        for iz in 0..grid.nz {
+            let z = (iz as f64 + 0.5) * grid.dz as f64;
+            for ix in 0..grid.nx {
+                let x = (ix as f64 + 0.5) * grid.dx as f64;
+                let mut v = 0.0f64;
+                for k in 0..w.len() {
+                    let cx = half_node(w.x[k], grid.dx) as f64 * 0.5 * grid.dx as f64;
+                    let cz = half_node(w.z[k], grid.dz) as f64 * 0.5 * grid.dz as f64;
+                    for (i, j) in images(order) {
+                        let (ix_c, iz_c) = image_centre(cx as f32, cz as f32, c, i, j);
+                        let d = ((x - ix_c as f64).powi(2) + (z - iz_c as f64).powi(2)).sqrt();
+                        let t = d - w.radius[k] as f64;
+                        if t.abs() < w.width[k] as f64 {
+                            v += w.height[k] as f64 * (std::f64::consts::PI * t / w.width[k] as f64).sin();
+                        }
+                    }
+                }
+                out[iz * grid.nx + ix] = v as f32;
+            }
+        }
+        out
+    }
+
     /// How far two f32 evaluations of the same surface may differ when they
     /// round node and image coordinates differently: per term, sin_pi's
     /// 1e-6 h plus the profile's slope π h / w times a few ulps of the
@@ -364,12 +394,15 @@ mod tests {
             let grid = Grid::over(&c, nx, nz);
             let placed: Vec<_> = list.iter().map(|&(fx, fz, s, t)| (fx * width, fz * length, s, t)).collect();
             let w = waves(&placed);
-            let want = ghost_cells(&w, &grid, order);
+            let tol = tolerance(&w, &c, order);
+            let (folded, mirrored) = (ghost_cells(&w, &grid, order), images_f64(&w, &grid, &c, order));
+            for (k, (g, r)) in folded.iter().zip(&mirrored).enumerate() {
+                prop_assert!((*g as f64 - *r as f64).abs() <= tol, "node {}: ghost cells {} vs images {}", k, g, r);
+            }
             for method in [WaveMethod::Annulus, WaveMethod::EveryNode] {
                 let mut got = vec![0.0f32; grid.len()];
                 accumulate(&w, order, &grid, method, &mut got);
-                let tol = tolerance(&w, &c, order);
-                for (k, (g, r)) in got.iter().zip(&want).enumerate() {
+                for (k, (g, r)) in got.iter().zip(&mirrored).enumerate() {
                     prop_assert!((*g as f64 - *r as f64).abs() <= tol, "node {}: {} vs {} ({:?})", k, g, r, method);
                 }
             }

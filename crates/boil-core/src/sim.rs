@@ -7,8 +7,8 @@
 //! 2. merge touching bubbles, floor and rising alike (§3.2.2);
 //! 3. detach bubbles over s_detach, rise, walls, pop at the surface (§3.2.1,
 //!    §3.2.3); each pop launches a wave (§4.1);
-//! 4. age and retire waves, then sum rings and images on the surface grid
-//!    (§4.1) and add the bubbles' bumps (§4.2);
+//! 4. age and retire waves, then sum the rings on the surface grid, walls
+//!    reflecting them through ghost cells (§4.1), and add the bubbles' bumps (§4.2);
 //! 5. B-spline up-sampling with normals (§4.3).
 
 use crate::bspline::Upsampler;

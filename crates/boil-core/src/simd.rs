@@ -173,12 +173,6 @@ mod imp {
             // SAFETY: SSE2 is part of the x86-64 baseline.
             unsafe { _mm_movemask_ps(_mm_castsi128_ps(self.0)) != 0 }
         }
-        /// `!self & o`.
-        #[inline(always)]
-        pub(crate) fn and_not(self, o: Self) -> Self {
-            // SAFETY: SSE2 is part of the x86-64 baseline.
-            I32x4(unsafe { _mm_andnot_si128(self.0, o.0) })
-        }
         /// The lanes as f32, exactly (|lane| < 2²⁴).
         #[inline(always)]
         pub(crate) fn to_f32(self) -> F32x4 {
@@ -307,11 +301,6 @@ mod imp {
         pub(crate) fn any(self) -> bool {
             i32x4_bitmask(self.0) != 0
         }
-        /// `!self & o`.
-        #[inline(always)]
-        pub(crate) fn and_not(self, o: Self) -> Self {
-            I32x4(v128_andnot(o.0, self.0))
-        }
         /// The lanes as f32, exactly (|lane| < 2²⁴).
         #[inline(always)]
         pub(crate) fn to_f32(self) -> F32x4 {
@@ -436,11 +425,6 @@ mod imp {
         pub(crate) fn any(self) -> bool {
             self.0.iter().any(|&v| v < 0)
         }
-        /// `!self & o`.
-        #[inline(always)]
-        pub(crate) fn and_not(self, o: Self) -> Self {
-            I32x4(imap2(self.0, o.0, |a, b| !a & b))
-        }
         /// The lanes as f32, exactly (|lane| < 2²⁴).
         #[inline(always)]
         pub(crate) fn to_f32(self) -> F32x4 {
@@ -473,7 +457,6 @@ mod tests {
         let i = I32x4::from_array([-3, 0, 5, 1 << 20]);
         assert_eq!(i.add(I32x4::from_array(IOTA)).to_array(), [-3, 1, 7, (1 << 20) + 3]);
         assert_eq!(i.gt(I32x4::splat(0)).to_array(), [0, 0, -1, -1]);
-        assert_eq!(i.gt(I32x4::splat(0)).and_not(I32x4::splat(9)).to_array(), [9, 9, 0, 0]);
         assert_eq!(i.and(I32x4::splat(4)).to_array(), [4, 0, 4, 0]);
         assert_eq!(i.or(I32x4::splat(2)).to_array(), [-1, 2, 7, (1 << 20) | 2]);
         assert!(!I32x4::splat(0).any() && !I32x4::splat(i32::MAX).any());

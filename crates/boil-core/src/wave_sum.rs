@@ -1,23 +1,33 @@
 //! The fast ring-wave sum ([`WaveMethod::Annulus`]): each ring evaluated once
-//! per quarter, then added to the grid row by row, images included.
+//! per quarter into a table, added row by row to the ghost grid, which is
+//! then folded back onto the container.
+//!
+//! The ghost grid is the paper's "grid cells outside the container": for
+//! reflection order `n`, `(2 n + 1) × (2 n + 1)` copies of the surface grid,
+//! copy `(bx, bz)` mirrored along each axis whose index is odd
+//! ([`crate::reflect::fold_index`]). Every ring is added once, at its own
+//! centre, to every ghost node it reaches; each container node then sums its
+//! ghost nodes, copy by copy. That is the same as adding every image of every
+//! ring ([`crate::reflect`]), with fewer and longer chords: a ring that
+//! crosses a wall is one set of rows, not one per image.
 //!
 //! A ring is centred on the half-node lattice ([`half_node`]): along x the
-//! nodes are the odd lattice points `2 ix + 1` and the walls `0` and `2 nx`.
-//! The offset from a centre `m` to a node is then `k = 2 ix + 1 − m`, exactly
-//! an integer of the parity of `m + 1`, and the node lies `k hx` \[m\] away
-//! with `hx = dx / 2`. The ring's value depends on `|kx|` and `|kz|` only, and
-//! its images (mirrored or translated by whole walls, [`image_index`]) are
-//! centred on the same lattice with the same parity. So one table per wave
-//! holds the ring's value at every offset `(|kx|, |kz|)` it can reach, a
-//! quarter of the annulus, and every image adds the table's rows to the
-//! grid, read forwards to the right of its centre and backwards to the left.
+//! ghost nodes are the odd lattice points `2 (ex − n nx) + 1` and the walls
+//! the multiples of `2 nx`. The offset from a centre `m` to a node is then
+//! `k = 2 (ex − n nx) + 1 − m`, exactly an integer of the parity of `m + 1`,
+//! and the node lies `k hx` \[m\] away with `hx = dx / 2`. The ring's value
+//! depends on `|kx|` and `|kz|` only, so one table per wave holds it at every
+//! offset `(|kx|, |kz|)` it can reach, a quarter of the annulus, and the
+//! table's rows are added to the ghost grid forwards to the right of the
+//! centre and backwards to its left, to the row below and the row above at
+//! once.
 //!
 //! Each table entry is [`ring_add`]'s term computed with the same
 //! operations, and +0.0 off the ring, so a node gets the same bits as from
-//! the every-node reference.
+//! the every-node reference, which evaluates every ghost node and folds in
+//! the same order.
 
 use crate::par;
-use crate::reflect::{image_count, image_index, images as images_of};
 use crate::simd::{F32x4, I32x4, IOTA};
 use crate::surface::{Grid, RANGE_PAD};
 use crate::waves::{half_node, ring_of, Ring, Waves};
@@ -28,53 +38,73 @@ use crate::waves::{ring_add, WaveMethod};
 /// Nodes per block: one vector of [`F32x4`].
 const L: usize = 4;
 
-/// Entries before and after the table values: a block at a chord's end
-/// reads up to `L − 1` entries beyond it, masked off.
-const GUARD: usize = L;
+/// Buffer columns either side of the ghost box: a chord cut at the box's
+/// edge is added in whole blocks, which reach up to `L − 1` nodes beyond
+/// it. Those nodes are outside the ghost grid or hold only +0.0 terms, and
+/// are never folded.
+const MARGIN: usize = L;
 
-/// The reusable tables of the fast wave sum: no allocation once they have
-/// grown to the largest set of rings seen.
+/// The most ghost nodes held at once \[floats\]: a ghost box larger than
+/// this (high reflection orders on fine grids) is summed and folded a
+/// chunk of rows at a time, which gives the same bits.
+const GHOST_BUDGET: usize = 1 << 22;
+
+/// Waves per task when the headers are computed.
+const HEADERS_PER_TASK: usize = 16;
+
+/// The reusable tables and ghost grid of the fast wave sum: no allocation
+/// once they have grown to the largest set of rings seen.
 #[derive(Clone, Debug, Default)]
 pub struct WaveSum {
     tables: Vec<Table>,
-    reach: Vec<Reach>,
     spans: Vec<Span>,
     values: Vec<f32>,
+    ghost: Vec<f32>,
 }
 
-/// One wave's table.
+/// One wave's table, and where it lands on the ghost grid.
 #[derive(Clone, Copy, Debug, Default)]
 struct Table {
     /// `|k|` of entry 0 along each axis: 0 when the centre is on a node
     /// line, 1 when it is between two.
     q0x: i32,
     q0z: i32,
-    /// Entries along x that some node of some image can use.
+    /// Entries along x that some ghost node can use.
     nax: i32,
-    /// Images whose annulus reaches the grid: the first entries of the
-    /// wave's [`Reach`] list.
-    images: usize,
-    /// Rows: entry `a` along z is `|kz| = q0z + 2 a`.
+    /// Rows: entry `a` along z is `|kz| = q0z + 2 a`; 0 for a ring that
+    /// reaches no ghost node.
     rows: usize,
     /// The squares of the padded outer and inner radii \[m²\] ([`radii`],
     /// 0 for a ring without a hole).
     ro2: f32,
     ri2: f32,
+    /// Ghost columns of entry 0 right and left of the centre: entry `a'` is
+    /// on column `r0 + a'` and `l0 − a'`.
+    r0: i64,
+    l0: i64,
+    /// Ghost rows of table row 0 below and above the centre: row `a` is on
+    /// ghost row `b0 − a` and `u0 + a`.
+    b0: i64,
+    u0: i64,
+    /// The ghost rows and columns the ring can reach, `lo..hi`.
+    zs: (i64, i64),
+    xs: (i64, i64),
     /// Index of the first row's span in [`WaveSum::spans`].
     span0: usize,
     /// Index of the table's first value in [`WaveSum::values`].
     base: usize,
 }
 
-/// One image of a wave whose annulus reaches the grid: its centre's z and
-/// the first node column right and left of its centre (lattice units),
-/// and the grid rows it reaches below and above its centre.
-#[derive(Clone, Copy, Debug, Default)]
-struct Reach {
-    mzj: i64,
-    r0: i64,
-    l0: i64,
-    rows: [(i64, i64); 2],
+/// The part of the ghost grid that some ring reaches: columns `x0..x1` and
+/// rows `z0..z1` of the `(2 n + 1) nx × (2 n + 1) nz` ghost nodes, held in
+/// a buffer of `width` columns from ghost column `x0 − MARGIN`.
+#[derive(Clone, Copy, Debug)]
+struct GhostBox {
+    x0: i64,
+    x1: i64,
+    z0: i64,
+    z1: i64,
+    width: usize,
 }
 
 /// One table row: entries `s..e` along x (`|kx| = q0x + 2 a`), at
@@ -87,7 +117,9 @@ struct Span {
 }
 
 impl Span {
-    /// Entries stored: `e − s` rounded up to whole blocks.
+    /// Entries stored: `e − s` rounded up to whole blocks. Those from `e`
+    /// on are +0.0, off the ring, unless `e` was cut at `nax`; then they
+    /// are for nodes beyond the ghost grid, which the box's margin takes.
     #[inline(always)]
     fn len(&self) -> usize {
         ((self.e - self.s) as usize).div_ceil(L) * L
@@ -121,18 +153,13 @@ fn count_within(q0: i32, inv_h: f32, radius: f32) -> i32 {
     }
 }
 
-/// Entries along one axis of `n` nodes that some node can use from some
-/// image of order `order` of the centre `m`: those up to the farthest
-/// node `max |2 i + 1 − m_j|`, starting from `q0`.
+/// Entries along one axis of `n` nodes that some ghost node of reflection
+/// order `order` can use from the centre `m`: those up to the farthest
+/// ghost node, `max |2 e + 1 − m|` over `e` from `−order n` to
+/// `(order + 1) n − 1`, starting from `q0`.
 fn entries(m: i64, n: usize, order: u32, q0: i32) -> i32 {
-    let o = order as i32;
-    let far = (-o..=o)
-        .map(|j| {
-            let mj = image_index(m, 2 * n as i64, j);
-            (1 - mj).abs().max((2 * n as i64 - 1 - mj).abs())
-        })
-        .max()
-        .unwrap_or(0);
+    let (o, n) = (order as i64, n as i64);
+    let far = (1 - 2 * o * n - m).abs().max((2 * (o + 1) * n - 1 - m).abs());
     if far < q0 as i64 {
         0
     } else {
@@ -140,21 +167,42 @@ fn entries(m: i64, n: usize, order: u32, q0: i32) -> i32 {
     }
 }
 
+/// `⌈a / b⌉` for `b > 0`.
+#[inline(always)]
+fn ceil_div(a: i64, b: i64) -> i64 {
+    -(-a).div_euclid(b)
+}
+
 impl WaveSum {
     /// The fast path of [`WaveSum::accumulate`].
     pub(crate) fn annulus(&mut self, w: &Waves, order: u32, grid: &Grid, out: &mut [f32]) {
+        self.annulus_within(w, order, grid, GHOST_BUDGET, out);
+    }
+
+    /// [`WaveSum::annulus`], holding at most `budget` ghost nodes at once
+    /// (at least one row of the box).
+    fn annulus_within(&mut self, w: &Waves, order: u32, grid: &Grid, budget: usize, out: &mut [f32]) {
         let (hx, hz) = (0.5 * grid.dx, 0.5 * grid.dz);
-        // Headers and the images that reach the grid, one task per wave.
-        let per = image_count(order);
+
+        // Headers, a few waves per task.
         self.tables.resize(w.len(), Table::default());
-        self.reach.resize(w.len() * per, Reach::default());
-        par::for_chunk_pairs_mut(&mut self.tables, 1, &mut self.reach, per, |k, t, reach| {
-            t[0] = table(w, k, order, grid, reach);
+        par::for_chunks_mut(&mut self.tables, HEADERS_PER_TASK, |c, tables| {
+            for (i, t) in tables.iter_mut().enumerate() {
+                *t = table(w, c * HEADERS_PER_TASK + i, order, grid);
+            }
         });
+        // The ghost nodes any ring reaches, and where each table's rows go.
+        let (mut xs, mut zs) = ((i64::MAX, i64::MIN), (i64::MAX, i64::MIN));
         let mut span0 = 0;
         for t in &mut self.tables {
             t.span0 = span0;
             span0 += t.rows;
+            if t.rows > 0 {
+                (xs, zs) = ((xs.0.min(t.xs.0), xs.1.max(t.xs.1)), (zs.0.min(t.zs.0), zs.1.max(t.zs.1)));
+            }
+        }
+        if span0 == 0 {
+            return;
         }
         // The chords of every row, one task per few waves.
         self.spans.resize(span0, Span::default());
@@ -166,91 +214,89 @@ impl WaveSum {
             |k, spans| chords(&tables[k], hx, hz, spans),
         );
         // Where each table's values go, serially.
-        let mut base = GUARD;
+        let mut base = 0;
         for t in &mut self.tables {
             t.base = base;
             if let Some(last) = self.spans[t.span0..][..t.rows].last() {
                 base += last.at as usize + last.len();
             }
         }
-        // Every value is written below (the guards need only be there):
-        // truncate, not clear, so that only growth is written twice.
-        self.values.truncate(base + GUARD);
-        self.values.resize(base + GUARD, 0.0);
+        // Every value is written below: truncate, not clear, so that only
+        // growth is written twice.
+        self.values.truncate(base);
+        self.values.resize(base, 0.0);
         // The values, one task per few waves.
         let (tables, spans) = (&self.tables, &self.spans);
-        let values = &mut self.values[GUARD..base];
+        let values = &mut self.values[..];
         par::for_parts_mut(
             values,
             tables.len(),
-            |k| tables.get(k + 1).map_or(base, |t| t.base) - GUARD,
+            |k| tables.get(k + 1).map_or(base, |t| t.base),
             |k, values| {
                 let t = &tables[k];
                 fill(&ring_of(w, k), t, &spans[t.span0..][..t.rows], hx, hz, values)
             },
         );
-        // The grid, in one band of rows per thread: more bands measured
-        // slower (on one thread, 2 bands 9 % and 4 bands 19 % more work),
-        // as a ring's rows below and above its centre, added together,
-        // fall more often into different bands.
-        let rows = grid.nz.div_ceil(par::threads()).max(1);
-        let (reach, values) = (&self.reach, &self.values[..]);
-        par::for_chunks_mut(out, rows * grid.nx, |band, chunk| {
-            add_band(tables, reach, per, spans, values, grid, band * rows, chunk)
-        });
+        // The ghost box, a chunk of rows at a time (ascending, so every
+        // container node still sums its ghost nodes in copy order): summed
+        // in one band of rows per thread, then folded onto the container.
+        // More bands measured slower: a ring's rows below and above its
+        // centre, added together, fall more often into different bands;
+        // bands of columns, which keep them together, were slower too, as
+        // every band then goes through every row of most rings.
+        let (tables, spans, values, ghost) = (&self.tables, &self.spans, &self.values[..], &mut self.ghost);
+        let width = (xs.1 - xs.0) as usize + 2 * MARGIN;
+        let chunk = (budget / width).max(1) as i64;
+        let mut z = zs.0;
+        while z < zs.1 {
+            let z1 = (z + chunk).min(zs.1);
+            let g = GhostBox { x0: xs.0, x1: xs.1, z0: z, z1, width };
+            let len = (z1 - z) as usize * width;
+            if ghost.len() < len {
+                ghost.resize(len, 0.0);
+            }
+            let rows = ((z1 - z) as usize).div_ceil(par::threads()).max(1);
+            par::for_chunks_mut(&mut ghost[..len], rows * width, |band, part| {
+                part.fill(0.0);
+                add_band(tables, spans, values, &g, z + (band * rows) as i64, part)
+            });
+            let ghost = &ghost[..len];
+            let fold_rows = grid.nz.div_ceil(par::threads()).max(1);
+            par::for_chunks_mut(out, fold_rows * grid.nx, |c, part| {
+                fold(ghost, &g, grid, order, c * fold_rows, part)
+            });
+            z = z1;
+        }
     }
 }
 
-/// Wave `k`'s table header, its images that reach the grid written to
-/// `reach` (image order kept): per image, the table rows `a_lo..a_hi`
-/// within the outer radius of some node column and not inside the hole at
-/// every one, as grid rows.
-fn table(w: &Waves, k: usize, order: u32, grid: &Grid, reach: &mut [Reach]) -> Table {
-    let (hx, hz) = (0.5 * grid.dx, 0.5 * grid.dz);
-    let inv_hz = 1.0 / hz;
-    let (ex, ez) = (2 * grid.nx as i64, 2 * grid.nz as i64);
+/// Wave `k`'s table header: its table's extent and where it lands on the
+/// ghost grid of reflection order `order`.
+fn table(w: &Waves, k: usize, order: u32, grid: &Grid) -> Table {
+    // The same reciprocals as in `chords`, so that no row reaches farther
+    // than the header says.
+    let (inv_hx, inv_hz) = (1.0 / (0.5 * grid.dx), 1.0 / (0.5 * grid.dz));
+    let n = order as i64;
+    let (enx, enz) = ((2 * n + 1) * grid.nx as i64, (2 * n + 1) * grid.nz as i64);
     let (mx, mz) = (half_node(w.x[k], grid.dx), half_node(w.z[k], grid.dz));
     let (q0x, q0z) = ((1 - mx.rem_euclid(2)) as i32, (1 - mz.rem_euclid(2)) as i32);
     let (ro, ri) = radii(w, k);
     let (ro2, ri2) = (ro * ro, if ri > 0.0 { ri * ri } else { 0.0 });
-    let rows = entries(mz, grid.nz, order, q0z).min(count_within(q0z, inv_hz, ro)) as usize;
+    // (NaN radii reach nothing.)
+    let rows = entries(mz, grid.nz, order, q0z).min(count_within(q0z, inv_hz, ro)) as i64;
     let nax = entries(mx, grid.nx, order, q0x);
+    let e_max = count_within(q0x, inv_hx, ro).min(nax) as i64;
+    // Ghost node e is on lattice point 2 (e − n nodes) + 1; the bounds
+    // are exact halves.
+    let (ox, oz) = (n * grid.nx as i64, n * grid.nz as i64);
     let (q0x64, q0z64) = (q0x as i64, q0z as i64);
-    let mut images = 0;
-    for (i, j) in images_of(order) {
-        let (mxi, mzj) = (image_index(mx, ex, i), image_index(mz, ez, j));
-        // Lattice distances from the centre to the nearest and the farthest
-        // node column (odd points 1 ..= 2 nx − 1).
-        let near = (1 - mxi).max(mxi - (ex - 1)).max(0);
-        let far = (1 - mxi).abs().max((ex - 1 - mxi).abs());
-        let (near, far) = (near as f32 * hx, far as f32 * hx);
-        let reach2 = ro2 - near * near;
-        // (NaN radii reach nothing.)
-        if reach2.is_nan() || reach2 <= 0.0 {
-            continue;
-        }
-        let a_hi = (count_within(q0z, inv_hz, reach2.sqrt()) as usize).min(rows);
-        let hollow2 = ri2 - far * far;
-        let a_lo = if hollow2 > 0.0 { count_within(q0z, inv_hz, hollow2.sqrt()) as usize } else { 0 };
-        let a_lo = a_lo.saturating_sub(1).min(a_hi);
-        if a_lo == a_hi {
-            continue;
-        }
-        let (kz_lo, kz_hi) = (q0z64 + 2 * a_lo as i64, q0z64 + 2 * (a_hi as i64 - 1));
-        // Rows below the centre (kz = 2 iz + 1 − mzj from −kz_hi to
-        // −kz_lo), then above it (from kz_lo, or 2 if that is the centre's
-        // row, to kz_hi); the bounds are exact halves. Clipped to the grid.
-        let clip = |(lo, hi): (i64, i64)| (lo.max(0), hi.min(grid.nz as i64));
-        let below = clip(((mzj - 1 - kz_hi) / 2, (mzj - 1 - kz_lo) / 2 + 1));
-        let above = clip(((mzj - 1 + kz_lo.max(2 - q0z64)) / 2, (mzj - 1 + kz_hi) / 2 + 1));
-        if below.0 >= below.1 && above.0 >= above.1 {
-            continue;
-        }
-        let (r0, l0) = ((mxi - 1 + q0x64) / 2, (mxi - 1 - q0x64) / 2);
-        reach[images] = Reach { mzj, r0, l0, rows: [below, above] };
-        images += 1;
-    }
-    Table { q0x, q0z, nax, images, rows, ro2, ri2, span0: 0, base: 0 }
+    let (r0, l0) = ((mx - 1 + q0x64) / 2 + ox, (mx - 1 - q0x64) / 2 + ox);
+    let (b0, u0) = ((mz - 1 - q0z64) / 2 + oz, (mz - 1 + q0z64) / 2 + oz);
+    let zs = ((b0 - rows + 1).max(0), (u0 + rows).min(enz));
+    let xs = ((l0 - e_max + 1).max(0), (r0 + e_max).min(enx));
+    let reaches = rows > 0 && e_max > 0 && zs.0 < zs.1 && xs.0 < xs.1;
+    let rows = if reaches { rows as usize } else { 0 };
+    Table { q0x, q0z, nax, rows, ro2, ri2, r0, l0, b0, u0, zs, xs, span0: 0, base: 0 }
 }
 
 /// The padded outer and inner radii \[m\] of wave `k`'s annulus: every node
@@ -305,140 +351,197 @@ fn fill(ring: &Ring, t: &Table, spans: &[Span], hx: f32, hz: f32, values: &mut [
     }
 }
 
-/// Adds every table to rows `iz0..` of `band`: per wave, per image that
-/// reaches the grid (row `j`, then column `i`), per table row, the one or
-/// two grid rows it falls on (mirrored across the centre), the row's
-/// entries to the right of the centre and, mirrored, to its left (without
-/// the centre's own column twice). So every node sums its terms in wave
-/// order, then image order.
-#[allow(clippy::too_many_arguments)]
-fn add_band(
-    tables: &[Table],
-    reach: &[Reach],
-    per: usize,
-    spans: &[Span],
+/// Adds every table to ghost rows `z_lo..` of `band` (rows of `g.width`
+/// columns from ghost column `g.x0 − MARGIN`): per wave, per table row,
+/// the one or two ghost rows it falls on (mirrored across the centre), the
+/// row's entries to the right of the centre and, mirrored, to its left
+/// (without the centre's own column twice). So every ghost node sums its
+/// terms in wave order.
+fn add_band(tables: &[Table], spans: &[Span], values: &[f32], g: &GhostBox, z_lo: i64, band: &mut [f32]) {
+    let width = g.width;
+    let z_hi = z_lo + (band.len() / width) as i64;
+    for t in tables {
+        if t.rows == 0 || t.zs.1 <= z_lo || t.zs.0 >= z_hi {
+            continue;
+        }
+        let (spans, rows) = (&spans[t.span0..][..t.rows], t.rows as i64);
+        // Table rows on ghost rows below the centre (b0 − a) and above it
+        // (u0 + a, from a = 1 when the centre's row is a = 0 below).
+        let below = ((t.b0 - z_hi + 1).max(0), (t.b0 - z_lo + 1).min(rows));
+        let above = ((z_lo - t.u0).max(1 - t.q0z as i64), (z_hi - t.u0).min(rows));
+        let (both_lo, both_hi) = (below.0.max(above.0), below.1.min(above.1));
+        let row = |r: i64| ((r - z_lo) as usize) * width;
+        if both_lo < both_hi {
+            for a in both_lo..both_hi {
+                // Below comes first in the band: b0 − a < u0 + a.
+                let (low, high) = band.split_at_mut(row(t.u0 + a));
+                let rows = [&mut low[row(t.b0 - a)..][..width], &mut high[..width]];
+                row_chords(rows, t, spans[a as usize], values, g);
+            }
+        }
+        for a in below.0..below.1 {
+            if !(both_lo <= a && a < both_hi) {
+                row_chords([&mut band[row(t.b0 - a)..][..width]], t, spans[a as usize], values, g);
+            }
+        }
+        for a in above.0..above.1 {
+            if !(both_lo <= a && a < both_hi) {
+                row_chords([&mut band[row(t.u0 + a)..][..width]], t, spans[a as usize], values, g);
+            }
+        }
+    }
+}
+
+/// Adds table row `span` of `t` to the `N` ghost rows `rows` (buffer rows
+/// of `g`): its entries to the right of the centre and, mirrored, to its
+/// left (without the centre's own column twice), in whole stored blocks,
+/// those beyond the box's columns left out.
+#[inline(always)]
+fn row_chords<const N: usize>(
+    mut rows: [&mut [f32]; N],
+    t: &Table,
+    span: Span,
     values: &[f32],
-    grid: &Grid,
-    iz0: usize,
-    band: &mut [f32],
+    g: &GhostBox,
 ) {
-    let nx = grid.nx;
-    let (band_lo, band_hi) = (iz0 as i64, (iz0 + band.len() / nx) as i64);
-    for (k, t) in tables.iter().enumerate() {
-        let spans = &spans[t.span0..][..t.rows];
-        let q0z = t.q0z as i64;
-        for im in &reach[k * per..][..t.images] {
-            let [below, above] = im.rows.map(|(lo, hi)| (lo.max(band_lo), hi.min(band_hi)));
-            if below.0 >= below.1 && above.0 >= above.1 {
+    let blocks = (span.len() / L) as i64;
+    if blocks == 0 {
+        return;
+    }
+    let v0 = t.base + span.at as usize;
+    let (s, c0) = (span.s as i64, g.x0 - MARGIN as i64);
+    // Right of the centre: block b holds entries s + 4 b + l, on columns
+    // r0 + s + 4 b + l; the blocks that reach x0..x1.
+    let start = t.r0 + s;
+    let (lo, hi) = (
+        ceil_div(g.x0 - start - (L as i64 - 1), L as i64).max(0),
+        ceil_div(g.x1 - start, L as i64).min(blocks),
+    );
+    if lo < hi {
+        let (lo, hi) = (lo as usize, hi as usize);
+        let vals = &values[v0 + L * lo..v0 + L * hi];
+        let at = (start - c0) as usize;
+        add_blocks(&mut rows, vals, at + L * lo);
+    }
+    // Left of it: block b, reversed, puts entry s + 4 b + 3 − l on column
+    // l0 − s − 4 b − 3 + l; the centre's own column (entry 0 when q0x = 0,
+    // lane 3 of block 0) was added on the right.
+    let start = t.l0 - s - (L as i64 - 1);
+    let lo = ((start - g.x1).div_euclid(L as i64) + 1).max(0);
+    let hi = ceil_div(start + L as i64 - g.x0, L as i64).min(blocks);
+    if lo < hi {
+        let (mut lo, hi) = (lo as usize, hi as usize);
+        if lo == 0 && s == 0 && t.q0x == 0 {
+            let v = F32x4::load(&values[v0..]).reverse().and(I32x4::from_array([-1, -1, -1, 0]));
+            let at = (start - c0) as usize;
+            for r in rows.iter_mut() {
+                let cell = &mut r[at..];
+                F32x4::load(cell).add(v).store(cell);
+            }
+            lo = 1;
+        }
+        if lo < hi {
+            // Block b lands on column start − 4 b: blocks lo..hi cover
+            // the columns from start − 4 (hi − 1), leftmost last.
+            let vals = &values[v0 + L * lo..v0 + L * hi];
+            add_blocks_rev(&mut rows, vals, (start - c0) as usize + L - L * hi);
+        }
+    }
+}
+
+/// `row[at + i] += vals[i]` in each of `rows`, `vals` being whole blocks.
+#[inline(always)]
+fn add_blocks<const N: usize>(rows: &mut [&mut [f32]; N], vals: &[f32], at: usize) {
+    let n = vals.len();
+    let mut dst = rows.each_mut().map(|r| &mut r[at..at + n]);
+    for (b, v) in vals.chunks_exact(L).enumerate() {
+        let v = F32x4::load(v);
+        for d in dst.iter_mut() {
+            let d = &mut d[b * L..b * L + L];
+            F32x4::load(d).add(v).store(d);
+        }
+    }
+}
+
+/// `row[at + len − 1 − i] += vals[i]` in each of `rows`, `vals` being
+/// whole blocks: the blocks in reverse order, each reversed.
+#[inline(always)]
+fn add_blocks_rev<const N: usize>(rows: &mut [&mut [f32]; N], vals: &[f32], at: usize) {
+    let n = vals.len();
+    let mut dst = rows.each_mut().map(|r| &mut r[at..at + n]);
+    for (b, v) in vals.chunks_exact(L).enumerate() {
+        let v = F32x4::load(v).reverse();
+        let o = n - L - b * L;
+        for d in dst.iter_mut() {
+            let d = &mut d[o..o + L];
+            F32x4::load(d).add(v).store(d);
+        }
+    }
+}
+
+/// Adds the ghost rows `g.z0..g.z1` held in `ghost` to container rows
+/// `iz0..` of `part`: every container node, the ghost nodes that fold onto
+/// it ([`crate::reflect::fold_index`]), copy by copy (z, then x, each
+/// ascending), those outside the box being +0.0.
+fn fold(ghost: &[f32], g: &GhostBox, grid: &Grid, order: u32, iz0: usize, part: &mut [f32]) {
+    let (nx, nz, n) = (grid.nx, grid.nz, order as usize);
+    let side = 2 * n + 1;
+    let c0 = g.x0 - MARGIN as i64;
+    for (r, out) in part.chunks_exact_mut(nx).enumerate() {
+        let iz = iz0 + r;
+        for bz in 0..side {
+            let ez = (bz * nz + if (bz + n) % 2 == 0 { iz } else { nz - 1 - iz }) as i64;
+            if ez < g.z0 || ez >= g.z1 {
                 continue;
             }
-            // Table rows of the grid rows below the centre (row iz has
-            // |kz| = mzj − 1 − 2 iz) and above it (2 iz + 1 − mzj).
-            let a_of = |kz: i64| (kz - q0z) / 2;
-            let b_rows = (a_of(im.mzj - 1 - 2 * (below.1 - 1)), a_of(im.mzj - 1 - 2 * below.0) + 1);
-            let a_rows = (a_of(2 * above.0 + 1 - im.mzj), a_of(2 * (above.1 - 1) + 1 - im.mzj) + 1);
-            let b_rows = if below.0 < below.1 { b_rows } else { (0, 0) };
-            let a_rows = if above.0 < above.1 { a_rows } else { (0, 0) };
-            let first = if b_rows.0 < b_rows.1 { b_rows.0 } else { a_rows.0 };
-            let first = if a_rows.0 < a_rows.1 { first.min(a_rows.0) } else { first };
-            let last = b_rows.1.max(a_rows.1);
-            for a in first..last {
-                let span = spans[a as usize];
-                let kz = q0z + 2 * a;
-                // The rows below and above, as offsets into the band.
-                let lower = ((im.mzj - 1 - kz) / 2 - band_lo) as usize;
-                let upper = ((im.mzj - 1 + kz) / 2 - band_lo) as usize;
-                match (b_rows.0 <= a && a < b_rows.1, a_rows.0 <= a && a < a_rows.1) {
-                    (true, true) => {
-                        let (low, high) = band.split_at_mut(upper * nx);
-                        let mut rows = [&mut low[lower * nx..][..nx], &mut high[..nx]];
-                        row_chords(&mut rows, t, im, span, values);
-                    }
-                    (true, false) => row_chords(&mut [&mut band[lower * nx..][..nx]], t, im, span, values),
-                    (false, true) => row_chords(&mut [&mut band[upper * nx..][..nx]], t, im, span, values),
-                    (false, false) => {}
+            let row = &ghost[(ez - g.z0) as usize * g.width..][..g.width];
+            for bx in 0..side {
+                // Copy bx's columns within the box, as buffer columns.
+                let (first, last) = ((bx * nx) as i64, ((bx + 1) * nx) as i64);
+                let (lo, hi) = (first.max(g.x0), last.min(g.x1));
+                if lo >= hi {
+                    continue;
+                }
+                let src = &row[(lo - c0) as usize..(hi - c0) as usize];
+                let (a, b) = ((lo - first) as usize, (hi - first) as usize);
+                if (bx + n) % 2 == 0 {
+                    out[a..b].iter_mut().zip(src).for_each(|(o, v)| *o += v);
+                } else {
+                    out[nx - b..nx - a].iter_mut().zip(src.iter().rev()).for_each(|(o, v)| *o += v);
                 }
             }
         }
     }
 }
 
-/// Adds table row `span` of `t` to the `N` grid rows `rows` for image
-/// `im`: its entries to the right of the centre and, mirrored, to its left
-/// (without the centre's own column twice).
-#[inline(always)]
-fn row_chords<const N: usize>(rows: &mut [&mut [f32]; N], t: &Table, im: &Reach, span: Span, values: &[f32]) {
-    let (nx, q0x) = (rows[0].len() as i64, t.q0x as i64);
-    // values[at + a'] is entry a' of the row.
-    let at = (t.base + span.at as usize) as i64 - span.s as i64;
-    let (s, e) = (span.s as i64, span.e as i64);
-    // Right of the centre, node r0 + a' for entry a'.
-    let (lo, hi) = ((im.r0 + s).max(0), (im.r0 + e).min(nx));
-    if lo < hi {
-        forwards(rows, values, lo as usize, hi as usize, at - im.r0);
-    }
-    // Left of it, node l0 − a', the centre's column (a' = 0 when q0x = 0)
-    // excluded.
-    let s_left = s.max(1 - q0x);
-    let (lo, hi) = ((im.l0 - e + 1).max(0), (im.l0 - s_left + 1).min(nx));
-    if lo < hi {
-        backwards(rows, values, lo as usize, hi as usize, at + im.l0);
-    }
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{Container, Waves as WaveParams};
+    use crate::waves::{accumulate, WaveMethod};
 
-/// The block of [`L`] nodes from `o`, or ending at the row's end if that is
-/// nearer, and the mask of its lanes within `o..hi`.
-#[inline(always)]
-fn block(row_len: usize, o: usize, hi: usize) -> (usize, I32x4) {
-    let f = o.min(row_len - L);
-    let idx = I32x4::splat(f as i32).add(I32x4::from_array(IOTA));
-    (f, I32x4::splat(o as i32).gt(idx).and_not(I32x4::splat(hi as i32).gt(idx)))
-}
-
-/// `row[ix] += values[off + ix]` for `ix` in `lo..hi`, in each of `rows`.
-#[inline(always)]
-fn forwards<const N: usize>(rows: &mut [&mut [f32]; N], values: &[f32], lo: usize, hi: usize, off: i64) {
-    let len = rows[0].len();
-    if len < L {
-        for ix in lo..hi {
-            let v = values[(off + ix as i64) as usize];
-            rows.iter_mut().for_each(|r| r[ix] += v);
+    #[test]
+    fn a_ghost_box_summed_in_chunks_gives_the_same_bits() {
+        let p = WaveParams::default();
+        let c = Container { width: 0.2, length: 0.15, water_depth: 0.1 };
+        let grid = Grid::over(&c, 30, 20);
+        let mut w = Waves::default();
+        for k in 0..40u32 {
+            let f = k as f32 / 40.0;
+            w.spawn(0.2 * f, 0.15 * (1.0 - f * f), 20 + 5 * k, &p);
+            w.advance(0.02, &WaveParams { h_min: 0.0, reflection_order: 8, ..p.clone() }, &c);
         }
-        return;
-    }
-    let mut o = lo;
-    while o < hi {
-        let (f, on) = block(len, o, hi);
-        let v = F32x4::load(&values[(off + f as i64) as usize..]).and(on);
-        for r in rows.iter_mut() {
-            let cell = &mut r[f..];
-            F32x4::load(cell).add(v).store(cell);
+        for order in [0, 1, 2] {
+            let mut reference = vec![0.0f32; grid.len()];
+            accumulate(&w, order, &grid, WaveMethod::EveryNode, &mut reference);
+            assert!(reference.iter().any(|&v| v != 0.0));
+            // One row per chunk, a few rows, and the whole box at once.
+            for budget in [1, 3 * 8 * 30, GHOST_BUDGET] {
+                let mut out = vec![0.0f32; grid.len()];
+                WaveSum::default().annulus_within(&w, order, &grid, budget, &mut out);
+                let same = out.iter().zip(&reference).all(|(a, b)| a.to_bits() == b.to_bits());
+                assert!(same, "order {order}, budget {budget}");
+            }
         }
-        o += L;
-    }
-}
-
-/// `row[ix] += values[off − ix]` for `ix` in `lo..hi`, in each of `rows`.
-#[inline(always)]
-fn backwards<const N: usize>(rows: &mut [&mut [f32]; N], values: &[f32], lo: usize, hi: usize, off: i64) {
-    let len = rows[0].len();
-    if len < L {
-        for ix in lo..hi {
-            let v = values[(off - ix as i64) as usize];
-            rows.iter_mut().for_each(|r| r[ix] += v);
-        }
-        return;
-    }
-    let mut o = lo;
-    while o < hi {
-        let (f, on) = block(len, o, hi);
-        // Lanes f..f + 4 read values[off − f − l]: the four from
-        // off − f − 3, reversed.
-        let v = F32x4::load(&values[(off - f as i64 - (L as i64 - 1)) as usize..]).reverse().and(on);
-        for r in rows.iter_mut() {
-            let cell = &mut r[f..];
-            F32x4::load(cell).add(v).store(cell);
-        }
-        o += L;
     }
 }

@@ -6,17 +6,17 @@
 //! half-width `w = k_w ∛(s/τ)` \[m\]. At distance d \[m\] from its centre it
 //! displaces the surface by `h sin(π (d − R) / w)` for `|d − R| < w` and
 //! nothing elsewhere: a trough inside the ring radius, a crest outside.
-//! Walls reflect it by the method of images ([`crate::reflect`]). On the
-//! grid, a ring is centred on the half-node lattice point nearest its centre
-//! ([`half_node`]), so that its nodes pair up across the centre
-//! ([`WaveSum::accumulate`]).
+//! Walls reflect it as the paper does, through ghost cells outside the
+//! container folded back onto it ([`crate::reflect`]). On the grid, a ring is
+//! centred on the half-node lattice point nearest its centre ([`half_node`]),
+//! so that its nodes pair up across the centre ([`WaveSum::accumulate`]).
 //!
 //! Storage is struct-of-arrays ([`Waves`]); retirement compacts in place,
 //! keeping the survivors' order, without allocating.
 
 use crate::maths::{cbrt, sin_pi_coefficients, sin_pi_scaled};
 use crate::par;
-use crate::reflect::{image_index, max_image_distance};
+use crate::reflect::{fold_index, max_image_distance};
 use crate::scene::{Container, Waves as WaveParams};
 use crate::surface::{band_rows, Grid};
 pub use crate::wave_sum::WaveSum;
@@ -25,10 +25,10 @@ pub use crate::wave_sum::WaveSum;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum WaveMethod {
     /// Each ring's annulus evaluated once per quarter into a table, whose
-    /// rows are then added to the grid for every image (fast).
+    /// rows are then added to the ghost grid and folded back (fast).
     #[default]
     Annulus,
-    /// Every node for every wave and image (the naive reference).
+    /// Every ghost node for every wave, folded back (the naive reference).
     EveryNode,
 }
 
@@ -211,20 +211,24 @@ impl WaveSum {
     /// layout). The walls are the grid's edges: `grid` must cover the
     /// container ([`Grid::over`]).
     ///
-    /// Each ring is centred on the point of the half-node lattice nearest
-    /// its centre ([`half_node`]), and so are its images
-    /// ([`crate::reflect::image_index`]). Every node sums its terms in wave
-    /// order, then image order ([`crate::reflect::images`]), with either
-    /// `method`, on any thread count, so the two methods give the same bits,
-    /// provided no entry of `out` is −0.0 (the fast path adds +0.0 to some
-    /// nodes off the rings, which is the identity for every other value; a
-    /// field that starts at +0.0 and only ever has terms added never holds
-    /// −0.0).
+    /// The rings are summed on the ghost grid of `order`: `(2 order + 1)²`
+    /// copies of `grid`, mirrored across the walls, each container node
+    /// receiving the ghost nodes that fold onto it
+    /// ([`crate::reflect::fold_index`]), which is the same as adding every
+    /// wall image of every ring ([`crate::reflect::image_centre`]). Each ring
+    /// is centred on the point of the half-node lattice nearest its centre
+    /// ([`half_node`]). Every ghost node sums its terms in wave order, and
+    /// every node of `out` then adds its ghost nodes in copy order (z, then
+    /// x, each ascending), with either `method`, on any thread count, so the
+    /// two methods give the same bits, provided no entry of `out` is −0.0
+    /// (the fast path adds +0.0 to some nodes off the rings, which is the
+    /// identity for every other value; a field that starts at +0.0 and only
+    /// ever has terms added never holds −0.0).
     ///
     /// PAPER: §4.1 Effect_waves = Σ_k EW_k, with the reflection "as if there
     /// are grid cells outside the container".
-    /// DEVIATION: images up to any `order`, because order 1 (the paper's
-    /// ghost cells) lets a ring vanish at a second wall; see
+    /// DEVIATION: ghost cells of any `order`, because order 1 (the paper's
+    /// one ring of ghost cells) lets a ring vanish at a second wall; see
     /// docs/model.md#reflection-order. Ring centres on the half-node lattice
     /// (moved by a quarter node spacing at most), so that a ring's nodes
     /// pair up across its centre; see docs/model.md#ring-centres.
@@ -245,26 +249,35 @@ impl WaveSum {
     }
 }
 
-/// The reference: rows `iz0..` of `band`, every node, every wave and image.
+/// The reference: rows `iz0..` of `band`, every ghost node that folds
+/// onto them ([`crate::reflect::fold_index`]), every wave. Each ghost row
+/// is summed over every wave, then folded, copy by copy (z, then x, each
+/// ascending), as the fast path does.
 fn every_node_band(w: &Waves, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
-    let n = order as i32;
+    let (n, side) = (order as usize, 2 * order as usize + 1);
+    let (nx, nz) = (grid.nx, grid.nz);
     let (hx, hz) = (0.5 * grid.dx, 0.5 * grid.dz);
-    let (ex, ez) = (2 * grid.nx as i64, 2 * grid.nz as i64);
-    for k in 0..w.len() {
-        let ring = ring_of(w, k);
-        let (mx, mz) = (half_node(w.x[k], grid.dx), half_node(w.z[k], grid.dz));
-        for j in -n..=n {
-            let mzj = image_index(mz, ez, j);
-            for i in -n..=n {
-                let mxi = image_index(mx, ex, i);
-                for (r, row) in band.chunks_exact_mut(grid.nx).enumerate() {
-                    let ddz = (2 * (iz0 + r) as i64 + 1 - mzj) as f32 * hz;
-                    let ddz2 = ddz * ddz;
-                    for (ix, o) in row.iter_mut().enumerate() {
-                        let ddx = (2 * ix as i64 + 1 - mxi) as f32 * hx;
-                        *o = ring_add(*o, ddx, ddz2, &ring);
-                    }
+    let (ox, oz) = ((n * nx) as i64, (n * nz) as i64);
+    let rings: Vec<(Ring, i64, i64)> = (0..w.len())
+        .map(|k| (ring_of(w, k), half_node(w.x[k], grid.dx), half_node(w.z[k], grid.dz)))
+        .collect();
+    let mut ghost = vec![0.0f32; side * nx];
+    for (r, out) in band.chunks_exact_mut(nx).enumerate() {
+        let iz = iz0 + r;
+        for bz in 0..side {
+            // Copy bz − n of the container, mirrored when that is odd.
+            let ez = (bz * nz + if (bz + n) % 2 == 0 { iz } else { nz - 1 - iz }) as i64;
+            ghost.fill(0.0);
+            for (ring, mx, mz) in &rings {
+                let ddz = (2 * (ez - oz) + 1 - mz) as f32 * hz;
+                let ddz2 = ddz * ddz;
+                for (ex, o) in ghost.iter_mut().enumerate() {
+                    let ddx = (2 * (ex as i64 - ox) + 1 - mx) as f32 * hx;
+                    *o = ring_add(*o, ddx, ddz2, ring);
                 }
+            }
+            for (ex, v) in ghost.iter().enumerate() {
+                out[fold_index(ex, nx, order)] += v;
             }
         }
     }
