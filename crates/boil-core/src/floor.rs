@@ -130,8 +130,7 @@ impl FloorGrid {
     pub fn min_mean_max(&self) -> (f32, f32, f32) {
         let (mut lo, mut hi, mut sum) = (f32::INFINITY, f32::NEG_INFINITY, 0.0f64);
         for &t in &self.t {
-            lo = lo.min(t);
-            hi = hi.max(t);
+            (lo, hi) = (crate::maths::min(lo, t), crate::maths::max(hi, t));
             sum += t as f64;
         }
         (lo, (sum / self.t.len() as f64) as f32, hi)

@@ -20,6 +20,30 @@ pub fn exp(x: f32) -> f32 {
     libm::expf(x)
 }
 
+/// The smaller of `a` and `b` (`a` when they are equal or `b` is NaN), one
+/// compare and select on every target. `f32::min` is a call to libm's
+/// `fminf` in WebAssembly, whose `f32.min` treats NaN differently; in the
+/// running minimum `lo = min(lo, x)` the two agree.
+#[inline(always)]
+pub fn min(a: f32, b: f32) -> f32 {
+    if b < a {
+        b
+    } else {
+        a
+    }
+}
+
+/// The larger of `a` and `b` (`a` when they are equal or `b` is NaN); see
+/// [`min`].
+#[inline(always)]
+pub fn max(a: f32, b: f32) -> f32 {
+    if b > a {
+        b
+    } else {
+        a
+    }
+}
+
 /// Coefficients `P₀ … P₄` of the polynomial `P` with
 /// sin(π u) ≈ u (1 − u²) P(u²) on \[−1, 1\].
 ///
@@ -88,6 +112,18 @@ mod tests {
                 assert!((got - want).abs() < 1.2e-6 * h as f64, "h = {h}, u = {u}: {got} vs {want}");
             }
         }
+    }
+
+    #[test]
+    fn min_and_max_skip_a_nan_in_a_running_fold() {
+        assert_eq!((min(1.0, 2.0), min(2.0, 1.0), max(1.0, 2.0), max(2.0, 1.0)), (1.0, 1.0, 2.0, 2.0));
+        let v = [3.0, f32::NAN, -1.0, 7.0];
+        let (lo, hi) =
+            v.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), &x| (min(lo, x), max(hi, x)));
+        assert_eq!((lo, hi), (-1.0, 7.0));
+        // The same as std's on these folds.
+        let std = v.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+        assert_eq!((lo, hi), std);
     }
 
     #[test]

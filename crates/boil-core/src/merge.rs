@@ -17,7 +17,7 @@
 
 use crate::bubbles::{Bubbles, Motion, BUBBLES_PER_TASK};
 use crate::hash::SpatialHash;
-use crate::maths;
+use crate::maths::{self, max};
 use crate::simd::{F32x4, I32x4, IOTA};
 use crate::view::{ATTACHED, FREE};
 
@@ -77,22 +77,22 @@ impl Extents {
                 b.x[r.clone()].iter().zip(&b.y[r.clone()]).zip(&b.z[r.clone()]).zip(&b.radius[r])
             {
                 p.sum += r as f64;
-                p.r_max = p.r_max.max(r);
-                p.extent = [p.extent[0].max(x), p.extent[1].max(y), p.extent[2].max(z)];
+                p.r_max = max(p.r_max, r);
+                p.extent = [max(p.extent[0], x), max(p.extent[1], y), max(p.extent[2], z)];
             }
         });
         let (mut sum, mut r_max, mut extent) = (0.0f64, 0.0f32, [0.0f32; 3]);
         for p in parts.iter() {
             sum += p.sum;
-            r_max = r_max.max(p.r_max);
-            extent = [0, 1, 2].map(|a| extent[a].max(p.extent[a]));
+            r_max = max(r_max, p.r_max);
+            extent = [0, 1, 2].map(|a| max(extent[a], p.extent[a]));
         }
         let limit = SMALL_RADIUS_FACTOR * (sum / n as f64) as f32;
         crate::par::for_chunks_mut(parts, 1, |c, part| {
             let r = c * EXTENT_CHUNK..((c + 1) * EXTENT_CHUNK).min(n);
-            part[0].r_cut = b.radius[r].iter().copied().filter(|&r| r <= limit).fold(0.0, f32::max);
+            part[0].r_cut = b.radius[r].iter().copied().filter(|&r| r <= limit).fold(0.0, max);
         });
-        let r_cut = parts.iter().fold(0.0, |m, p| p.r_cut.max(m));
+        let r_cut = parts.iter().fold(0.0, |m, p| max(m, p.r_cut));
         Extents { r_cut, r_max, extent }
     }
 }

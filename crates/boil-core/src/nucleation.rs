@@ -44,7 +44,7 @@ impl FloorIndex {
         let mut r_max = 0.0f32;
         for i in 0..b.len() {
             if b.phase[i] == ATTACHED {
-                r_max = r_max.max(b.radius[i]);
+                r_max = crate::maths::max(r_max, b.radius[i]);
                 let c = self.cell_of(b.x[i], b.z[i]);
                 self.cell.push((i as u32, c as u32));
                 self.start[c] += 1;

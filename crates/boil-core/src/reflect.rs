@@ -20,6 +20,7 @@
 //! fold, written out literally for the tests; the images give
 //! [`max_image_distance`], which decides when a ring has left for good.
 
+use crate::maths::max;
 use crate::scene::Container;
 use crate::surface::Grid;
 
@@ -136,7 +137,7 @@ pub fn max_image_distance(x: f32, z: f32, c: &Container, order: u32) -> f32 {
         let mut worst = 0.0f32;
         for i in -n..=n {
             let q = image_coord(p, extent, i);
-            worst = worst.max(q.abs()).max((q - extent).abs());
+            worst = max(max(worst, q.abs()), (q - extent).abs());
         }
         worst
     };

@@ -421,5 +421,6 @@ fn launch_wave(
 }
 
 fn min_max(v: &[f32]) -> (f32, f32) {
-    v.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), &x| (lo.min(x), hi.max(x)))
+    use crate::maths::{max, min};
+    v.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), &x| (min(lo, x), max(hi, x)))
 }

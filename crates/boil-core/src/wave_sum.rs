@@ -147,7 +147,7 @@ impl RingLanes {
 fn count_within(q0: i32, inv_h: f32, radius: f32) -> i32 {
     let v = (radius * inv_h - q0 as f32) * 0.5;
     if v > 0.0 {
-        v.min(i32::MAX as f32 / 2.0) as i32 + 1
+        crate::maths::min(v, i32::MAX as f32 / 2.0) as i32 + 1
     } else {
         0
     }
