@@ -49,17 +49,27 @@ const MARGIN: usize = L;
 /// chunk of rows at a time, which gives the same bits.
 const GHOST_BUDGET: usize = 1 << 22;
 
-/// Waves per task when the headers are computed.
-const HEADERS_PER_TASK: usize = 16;
+/// Waves per task while the tables are built; each group of waves keeps
+/// its tables' rows and values in a [`Group`] of its own. Fixed, so that
+/// nothing depends on the thread count.
+const WAVES_PER_GROUP: usize = 16;
 
 /// The reusable tables and ghost grid of the fast wave sum: no allocation
 /// once they have grown to the largest set of rings seen.
 #[derive(Clone, Debug, Default)]
 pub struct WaveSum {
     tables: Vec<Table>,
+    groups: Vec<Group>,
+    ghost: Vec<f32>,
+}
+
+/// The rows and values of the tables of [`WAVES_PER_GROUP`] consecutive
+/// waves, each table's from its `span0` and `base` on. Only ever grown:
+/// every entry in use is written before it is read.
+#[derive(Clone, Debug, Default)]
+struct Group {
     spans: Vec<Span>,
     values: Vec<f32>,
-    ghost: Vec<f32>,
 }
 
 /// One wave's table, and where it lands on the ghost grid.
@@ -89,9 +99,9 @@ struct Table {
     /// The ghost rows and columns the ring can reach, `lo..hi`.
     zs: (i64, i64),
     xs: (i64, i64),
-    /// Index of the first row's span in [`WaveSum::spans`].
+    /// Index of the first row's span in its [`Group::spans`].
     span0: usize,
-    /// Index of the table's first value in [`WaveSum::values`].
+    /// Index of the table's first value in its [`Group::values`].
     base: usize,
 }
 
@@ -108,7 +118,8 @@ struct GhostBox {
 }
 
 /// One table row: entries `s..e` along x (`|kx| = q0x + 2 a`), at
-/// `base + at` onwards, stored in whole blocks ([`Span::len`]).
+/// `at` onwards among the table's values, stored in whole blocks
+/// ([`Span::len`]).
 #[derive(Clone, Copy, Debug, Default)]
 struct Span {
     s: i32,
@@ -184,59 +195,46 @@ impl WaveSum {
     fn annulus_within(&mut self, w: &Waves, order: u32, grid: &Grid, budget: usize, out: &mut [f32]) {
         let (hx, hz) = (0.5 * grid.dx, 0.5 * grid.dz);
 
-        // Headers, a few waves per task.
+        // Each table's header, rows and values, a group of waves per task.
         self.tables.resize(w.len(), Table::default());
-        par::for_chunks_mut(&mut self.tables, HEADERS_PER_TASK, |c, tables| {
-            for (i, t) in tables.iter_mut().enumerate() {
-                *t = table(w, c * HEADERS_PER_TASK + i, order, grid);
-            }
-        });
-        // The ghost nodes any ring reaches, and where each table's rows go.
-        let (mut xs, mut zs) = ((i64::MAX, i64::MIN), (i64::MAX, i64::MIN));
-        let mut span0 = 0;
-        for t in &mut self.tables {
-            t.span0 = span0;
-            span0 += t.rows;
-            if t.rows > 0 {
-                (xs, zs) = ((xs.0.min(t.xs.0), xs.1.max(t.xs.1)), (zs.0.min(t.zs.0), zs.1.max(t.zs.1)));
-            }
+        let groups = w.len().div_ceil(WAVES_PER_GROUP);
+        if self.groups.len() < groups {
+            self.groups.resize_with(groups, Group::default);
         }
-        if span0 == 0 {
+        let group_tables = |c: usize, tables: &mut [Table], group: &mut [Group]| {
+            let g = &mut group[0];
+            let (mut n_spans, mut n_values) = (0, 0);
+            for (i, t) in tables.iter_mut().enumerate() {
+                let k = c * WAVES_PER_GROUP + i;
+                *t = table(w, k, order, grid);
+                (t.span0, t.base) = (n_spans, n_values);
+                n_spans += t.rows;
+                if g.spans.len() < n_spans {
+                    g.spans.resize(n_spans, Span::default());
+                }
+                let spans = &mut g.spans[t.span0..n_spans];
+                n_values += chords(t, hx, hz, spans);
+                if g.values.len() < n_values {
+                    g.values.resize(n_values, 0.0);
+                }
+                fill(&ring_of(w, k), t, spans, hx, hz, &mut g.values[t.base..n_values]);
+            }
+        };
+        par::for_chunk_pairs_mut(
+            &mut self.tables,
+            WAVES_PER_GROUP,
+            &mut self.groups[..groups],
+            1,
+            group_tables,
+        );
+        // The ghost nodes any ring reaches.
+        let (mut xs, mut zs) = ((i64::MAX, i64::MIN), (i64::MAX, i64::MIN));
+        for t in self.tables.iter().filter(|t| t.rows > 0) {
+            (xs, zs) = ((xs.0.min(t.xs.0), xs.1.max(t.xs.1)), (zs.0.min(t.zs.0), zs.1.max(t.zs.1)));
+        }
+        if xs.0 >= xs.1 {
             return;
         }
-        // The chords of every row, one task per few waves.
-        self.spans.resize(span0, Span::default());
-        let tables = &self.tables;
-        par::for_parts_mut(
-            &mut self.spans,
-            tables.len(),
-            |k| tables[k].span0 + tables[k].rows,
-            |k, spans| chords(&tables[k], hx, hz, spans),
-        );
-        // Where each table's values go, serially.
-        let mut base = 0;
-        for t in &mut self.tables {
-            t.base = base;
-            if let Some(last) = self.spans[t.span0..][..t.rows].last() {
-                base += last.at as usize + last.len();
-            }
-        }
-        // Every value is written below: truncate, not clear, so that only
-        // growth is written twice.
-        self.values.truncate(base);
-        self.values.resize(base, 0.0);
-        // The values, one task per few waves.
-        let (tables, spans) = (&self.tables, &self.spans);
-        let values = &mut self.values[..];
-        par::for_parts_mut(
-            values,
-            tables.len(),
-            |k| tables.get(k + 1).map_or(base, |t| t.base),
-            |k, values| {
-                let t = &tables[k];
-                fill(&ring_of(w, k), t, &spans[t.span0..][..t.rows], hx, hz, values)
-            },
-        );
         // The ghost box, a chunk of rows at a time (ascending, so every
         // container node still sums its ghost nodes in copy order): summed
         // in one band of rows per thread, then folded onto the container.
@@ -244,7 +242,7 @@ impl WaveSum {
         // centre, added together, fall more often into different bands;
         // bands of columns, which keep them together, were slower too, as
         // every band then goes through every row of most rings.
-        let (tables, spans, values, ghost) = (&self.tables, &self.spans, &self.values[..], &mut self.ghost);
+        let (tables, groups, ghost) = (&self.tables, &self.groups[..], &mut self.ghost);
         let width = (xs.1 - xs.0) as usize + 2 * MARGIN;
         let chunk = (budget / width).max(1) as i64;
         let mut z = zs.0;
@@ -258,7 +256,7 @@ impl WaveSum {
             let rows = ((z1 - z) as usize).div_ceil(par::threads()).max(1);
             par::for_chunks_mut(&mut ghost[..len], rows * width, |band, part| {
                 part.fill(0.0);
-                add_band(tables, spans, values, &g, z + (band * rows) as i64, part)
+                add_band(tables, groups, &g, z + (band * rows) as i64, part)
             });
             let ghost = &ghost[..len];
             let fold_rows = grid.nz.div_ceil(par::threads()).max(1);
@@ -312,7 +310,7 @@ fn radii(w: &Waves, k: usize) -> (f32, f32) {
 /// 2 a`), the entries from the last one surely inside the hole to the last
 /// one that may be inside the outer radius, at most `nax`, rounded up to
 /// whole blocks.
-fn chords(t: &Table, hx: f32, hz: f32, spans: &mut [Span]) {
+fn chords(t: &Table, hx: f32, hz: f32, spans: &mut [Span]) -> usize {
     let (ro2, ri2, inv_hx) = (t.ro2, t.ri2, 1.0 / hx);
     let mut at = 0;
     for (a, span) in spans.iter_mut().enumerate() {
@@ -324,6 +322,7 @@ fn chords(t: &Table, hx: f32, hz: f32, spans: &mut [Span]) {
         *span = Span { s, e, at: at as u32 };
         at += span.len();
     }
+    at
 }
 
 /// Fills `values` with one wave's table: per row, the term of [`ring_add`]
@@ -357,14 +356,16 @@ fn fill(ring: &Ring, t: &Table, spans: &[Span], hx: f32, hz: f32, values: &mut [
 /// row's entries to the right of the centre and, mirrored, to its left
 /// (without the centre's own column twice). So every ghost node sums its
 /// terms in wave order.
-fn add_band(tables: &[Table], spans: &[Span], values: &[f32], g: &GhostBox, z_lo: i64, band: &mut [f32]) {
+fn add_band(tables: &[Table], groups: &[Group], g: &GhostBox, z_lo: i64, band: &mut [f32]) {
     let width = g.width;
     let z_hi = z_lo + (band.len() / width) as i64;
-    for t in tables {
+    for (k, t) in tables.iter().enumerate() {
         if t.rows == 0 || t.zs.1 <= z_lo || t.zs.0 >= z_hi {
             continue;
         }
-        let (spans, rows) = (&spans[t.span0..][..t.rows], t.rows as i64);
+        let group = &groups[k / WAVES_PER_GROUP];
+        let (spans, values) = (&group.spans[t.span0..][..t.rows], &group.values[t.base..]);
+        let rows = t.rows as i64;
         // Table rows on ghost rows below the centre (b0 − a) and above it
         // (u0 + a, from a = 1 when the centre's row is a = 0 below).
         let below = ((t.b0 - z_hi + 1).max(0), (t.b0 - z_lo + 1).min(rows));
@@ -392,10 +393,10 @@ fn add_band(tables: &[Table], spans: &[Span], values: &[f32], g: &GhostBox, z_lo
     }
 }
 
-/// Adds table row `span` of `t` to the `N` ghost rows `rows` (buffer rows
-/// of `g`): its entries to the right of the centre and, mirrored, to its
-/// left (without the centre's own column twice), in whole stored blocks,
-/// those beyond the box's columns left out.
+/// Adds table row `span` of `t` (whose values are `values`) to the `N`
+/// ghost rows `rows` (buffer rows of `g`): its entries to the right of the
+/// centre and, mirrored, to its left (without the centre's own column
+/// twice), in whole stored blocks, those beyond the box's columns left out.
 #[inline(always)]
 fn row_chords<const N: usize>(
     mut rows: [&mut [f32]; N],
@@ -408,7 +409,7 @@ fn row_chords<const N: usize>(
     if blocks == 0 {
         return;
     }
-    let v0 = t.base + span.at as usize;
+    let v0 = span.at as usize;
     let (s, c0) = (span.s as i64, g.x0 - MARGIN as i64);
     // Right of the centre: block b holds entries s + 4 b + l, on columns
     // r0 + s + 4 b + l; the blocks that reach x0..x1.
