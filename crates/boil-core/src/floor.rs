@@ -16,8 +16,10 @@ use crate::par;
 use crate::rng::Pcg32;
 use crate::scene::Scene;
 
-/// Rows per parallel task of the diffusion passes.
-const ROWS_PER_TASK: usize = 16;
+/// Cells per parallel task of the diffusion passes (at least one row or
+/// band): a floor of this many cells or fewer is diffused on one thread,
+/// where a fork would cost more than it saves.
+const CELLS_PER_TASK: usize = 16_384;
 
 /// The floor grid's state and scratch buffers.
 #[derive(Clone, Debug)]
@@ -150,9 +152,10 @@ pub fn box_mean(src: &[f32], tmp: &mut [f32], dst: &mut [f32], nx: usize, nz: us
     }
     let inv = 1.0 / ((2 * a + 1) * (2 * a + 1)) as f64;
     // Pass 1, along x: tmp = horizontal window sums (un-normalised).
-    par::for_chunks_mut(tmp, nx * ROWS_PER_TASK, |chunk, rows| {
+    let rows_per_task = (CELLS_PER_TASK / nx).max(1);
+    par::for_chunks_mut(tmp, nx * rows_per_task, |chunk, rows| {
         for (r, out) in rows.chunks_mut(nx).enumerate() {
-            let iz = chunk * ROWS_PER_TASK + r;
+            let iz = chunk * rows_per_task + r;
             window_sums(&src[iz * nx..(iz + 1) * nx], out, a, 1.0);
         }
     });
@@ -173,14 +176,12 @@ pub fn box_mean(src: &[f32], tmp: &mut [f32], dst: &mut [f32], nx: usize, nz: us
         column_pass(tmp, dst, nx, nz, a, inv, x0, x1);
     };
     #[cfg(feature = "parallel")]
-    {
+    if nx * nz > CELLS_PER_TASK {
         use rayon::prelude::*;
-        (0..bands).into_par_iter().for_each(run);
+        (0..bands).into_par_iter().with_min_len((CELLS_PER_TASK / (BAND * nz)).max(1)).for_each(run);
+        return;
     }
-    #[cfg(not(feature = "parallel"))]
-    {
-        (0..bands).for_each(run);
-    }
+    (0..bands).for_each(run);
 }
 
 /// Columns per band of the vertical diffusion pass.

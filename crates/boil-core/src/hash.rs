@@ -178,7 +178,9 @@ impl SpatialHash {
     /// nearly in cube order (see [`crate::merge::Merger::sort_storage`]).
     fn counting_sort(&mut self, cubes: usize) {
         let n = self.located.len();
-        let parts = par::threads().min(n.max(1));
+        // A range per thread, but none for fewer than GATHER_CHUNK points:
+        // below that a fork costs more than it saves.
+        let parts = par::threads().min(n / GATHER_CHUNK).max(1);
         self.bounds.clear();
         self.bounds.push(0);
         for t in 1..parts {
@@ -405,6 +407,41 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    #[test]
+    fn the_counting_sort_is_stable_and_complete_on_any_thread_count() {
+        // Enough points for several ranges, half of them in cube order
+        // (as stored after sorting) and half scattered.
+        let mut rng = Pcg32::new(21, 3);
+        let n = 5 * GATHER_CHUNK;
+        let mut x: Vec<f32> = (0..n).map(|_| rng.range_f32(0.0, 0.2)).collect();
+        x[..n / 2].sort_by(f32::total_cmp);
+        let y: Vec<f32> = (0..n).map(|_| rng.range_f32(0.0, 0.05)).collect();
+        let z: Vec<f32> = (0..n).map(|_| rng.range_f32(0.0, 0.2)).collect();
+        let build = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            let mut h = SpatialHash::default();
+            pool.install(|| h.build(&x, &y, &z, &vec![0.0; n], [0.2, 0.05, 0.2], 0.004));
+            h
+        };
+        let one = build(1);
+        // Every point once, cubes in linear order, points within a cube in
+        // index order: the stable sort.
+        let mut seen = vec![false; n];
+        let key = |s: usize| {
+            let [cx, cy, cz] = one.slot_cube[s].map(|c| c as usize);
+            (one.linear([cx, cy, cz]), one.point(s))
+        };
+        for s in 0..n {
+            assert!(!std::mem::replace(&mut seen[one.point(s)], true), "point {} twice", one.point(s));
+            if s > 0 {
+                assert!(key(s - 1) < key(s), "slots {} and {s} out of order", s - 1);
+            }
+        }
+        for threads in [2, 3, 7] {
+            assert_eq!(build(threads).order(), one.order(), "{threads} threads");
         }
     }
 
