@@ -47,6 +47,9 @@ pub struct Bubbles {
     pub kill: Vec<u8>,
     /// Scratch of [`Bubbles::compact`]: the runs of bubbles it keeps.
     kept: Vec<(usize, usize)>,
+    /// Scratch of [`Bubbles::pop`]: the bubbles that pop, per run of
+    /// [`BUBBLES_PER_TASK`].
+    popping: Vec<Vec<u32>>,
 }
 
 /// Constants of the motion law, derived once per step from the scene.
@@ -112,6 +115,7 @@ impl Bubbles {
             id: Vec::with_capacity(cap),
             kill: Vec::with_capacity(cap),
             kept: Vec::new(),
+            popping: Vec::new(),
         }
     }
 
@@ -188,37 +192,31 @@ impl Bubbles {
         #[cfg(feature = "parallel")]
         {
             use rayon::prelude::*;
+            const C: usize = BUBBLES_PER_TASK;
             (
-                &mut self.x[..],
-                &mut self.y[..],
-                &mut self.z[..],
-                &mut self.vx[..],
-                &mut self.vy[..],
-                &mut self.vz[..],
-                &mut self.radius[..],
-                &mut self.age[..],
-                &self.cbrt_size[..],
-                &self.phase[..],
+                self.x.par_chunks_mut(C),
+                self.y.par_chunks_mut(C),
+                self.z.par_chunks_mut(C),
+                self.vx.par_chunks_mut(C),
+                self.vy.par_chunks_mut(C),
+                self.vz.par_chunks_mut(C),
+                self.radius.par_chunks_mut(C),
+                self.age.par_chunks_mut(C),
+                self.cbrt_size.par_chunks(C),
+                self.phase.par_chunks(C),
             )
                 .into_par_iter()
-                .with_min_len(BUBBLES_PER_TASK)
-                .for_each(|(x, y, z, vx, vy, vz, r, age, &c, &ph)| {
-                    integrate_one(m, [x, y, z], [vx, vy, vz], r, age, c, ph)
+                .for_each(|(x, y, z, vx, vy, vz, r, age, c, ph)| {
+                    integrate_run(m, [x, y, z], [vx, vy, vz], r, age, c, ph)
                 });
         }
         #[cfg(not(feature = "parallel"))]
         {
-            for i in 0..self.len() {
-                integrate_one(
-                    m,
-                    [&mut self.x[i], &mut self.y[i], &mut self.z[i]],
-                    [&mut self.vx[i], &mut self.vy[i], &mut self.vz[i]],
-                    &mut self.radius[i],
-                    &mut self.age[i],
-                    self.cbrt_size[i],
-                    self.phase[i],
-                );
-            }
+            let (p, v) = (
+                [&mut self.x[..], &mut self.y[..], &mut self.z[..]],
+                [&mut self.vx[..], &mut self.vy[..], &mut self.vz[..]],
+            );
+            integrate_run(m, p, v, &mut self.radius, &mut self.age, &self.cbrt_size, &self.phase);
         }
     }
 
@@ -226,14 +224,34 @@ impl Bubbles {
     /// (y + r ≥ h_c) for removal and calls `pop(i)` for each, in storage
     /// order. Returns the number popped.
     pub fn pop(&mut self, h_c: f32, mut pop: impl FnMut(&Bubbles, usize)) -> usize {
-        let mut n = 0;
-        for i in 0..self.len() {
-            if self.kill[i] == 0 && self.phase[i] == FREE && self.y[i] + self.radius[i] >= h_c {
-                self.kill[i] = 1;
-                pop(self, i);
-                n += 1;
-            }
+        // Found in parallel, a run of bubbles per task, then popped in
+        // storage order.
+        let runs = self.len().div_ceil(BUBBLES_PER_TASK);
+        if self.popping.len() < runs {
+            self.popping.resize_with(runs, Vec::new);
         }
+        let (kill, phase, y, radius) = (&self.kill, &self.phase, &self.y, &self.radius);
+        crate::par::for_chunks_mut(&mut self.popping[..runs], 1, |c, list| {
+            let list = &mut list[0];
+            list.clear();
+            let i0 = c * BUBBLES_PER_TASK;
+            let n = BUBBLES_PER_TASK.min(kill.len() - i0);
+            let (kill, phase, y, radius) =
+                (&kill[i0..][..n], &phase[i0..][..n], &y[i0..][..n], &radius[i0..][..n]);
+            for k in 0..n {
+                if kill[k] == 0 && phase[k] == FREE && y[k] + radius[k] >= h_c {
+                    list.push((i0 + k) as u32);
+                }
+            }
+        });
+        let popping = std::mem::take(&mut self.popping);
+        let mut n = 0;
+        for &i in popping[..runs].iter().flatten() {
+            self.kill[i as usize] = 1;
+            pop(self, i as usize);
+            n += 1;
+        }
+        self.popping = popping;
         n
     }
 
@@ -262,17 +280,43 @@ impl Bubbles {
             kept.push((from, n));
         }
         let kept = &self.kept[..];
-        for col in [&mut self.x, &mut self.y, &mut self.z, &mut self.vx, &mut self.vy, &mut self.vz] {
-            compact_column(col, kept);
-        }
-        for col in [&mut self.radius, &mut self.cbrt_size, &mut self.temp, &mut self.age] {
-            compact_column(col, kept);
-        }
-        compact_column(&mut self.size, kept);
-        compact_column(&mut self.id, kept);
-        let w = compact_column(&mut self.phase, kept);
-        // (Splitting the columns over two threads measured no faster: the
-        // moves are bound by memory.)
+        let floats = [
+            &mut self.x,
+            &mut self.y,
+            &mut self.z,
+            &mut self.vx,
+            &mut self.vy,
+            &mut self.vz,
+            &mut self.radius,
+            &mut self.cbrt_size,
+            &mut self.temp,
+            &mut self.age,
+        ];
+        let (size, id, phase) = (&mut self.size, &mut self.id, &mut self.phase);
+        let rest = |size: &mut Vec<u32>, id: &mut Vec<u32>, phase: &mut Vec<u8>| {
+            compact_column(size, kept);
+            compact_column(id, kept);
+            compact_column(phase, kept)
+        };
+        // A column per task: the runs are short (each column moves one run
+        // per bubble removed), so the moves cost calls more than bandwidth.
+        #[cfg(feature = "parallel")]
+        let w = if n >= COMPACT_IN_PARALLEL {
+            use rayon::prelude::*;
+            rayon::join(
+                || floats.into_par_iter().for_each(|c| _ = compact_column(c, kept)),
+                || rest(size, id, phase),
+            )
+            .1
+        } else {
+            floats.into_iter().for_each(|c| _ = compact_column(c, kept));
+            rest(size, id, phase)
+        };
+        #[cfg(not(feature = "parallel"))]
+        let w = {
+            floats.into_iter().for_each(|c| _ = compact_column(c, kept));
+            rest(size, id, phase)
+        };
         self.kill.truncate(w);
         self.kill.fill(0);
     }
@@ -318,44 +362,59 @@ impl Bubbles {
     }
 }
 
-/// One bubble's step; see [`Bubbles::integrate`].
+/// [`Bubbles::integrate`] over one run of bubbles (every slice the same
+/// length): straight-line code, each branch of the model a select, so that
+/// the loop vectorises.
+#[allow(clippy::too_many_arguments)]
 #[inline]
-fn integrate_one(
+fn integrate_run(
     m: &Motion,
-    p: [&mut f32; 3],
-    v: [&mut f32; 3],
-    r: &mut f32,
-    age: &mut f32,
-    cbrt_size: f32,
-    phase: u8,
+    [x, y, z]: [&mut [f32]; 3],
+    [vx, vy, vz]: [&mut [f32]; 3],
+    r: &mut [f32],
+    age: &mut [f32],
+    cbrt_size: &[f32],
+    phase: &[u8],
 ) {
-    let [x, y, z] = p;
-    let [vx, vy, vz] = v;
-    *vx *= m.decay;
-    *vz *= m.decay;
-    if phase == FREE {
-        let r3 = *r * *r * *r;
-        // PAPER: §3.2.3, Δv = c1 (h_c − p_y) r³, applied as a rate × dt.
-        *vy += m.c1 * (m.h_c - *y) * r3 * m.dt;
-        // DEVIATION: terminal speed cap, see docs/model.md#terminal-speed.
-        *vy = vy.min(m.v_max);
-        *y += *vy * m.dt;
-        if *y < 0.0 {
-            *y = 0.0;
-            *vy = vy.max(0.0);
-        }
-    } else {
-        *vy = 0.0;
+    let n = x.len();
+    let (y, z, vx, vy, vz, r, age, cbrt_size, phase) = (
+        &mut y[..n],
+        &mut z[..n],
+        &mut vx[..n],
+        &mut vy[..n],
+        &mut vz[..n],
+        &mut r[..n],
+        &mut age[..n],
+        &cbrt_size[..n],
+        &phase[..n],
+    );
+    for i in 0..n {
+        let (vxi, vzi) = (vx[i] * m.decay, vz[i] * m.decay);
+        // Free: PAPER §3.2.3, Δv = c1 (h_c − p_y) r³ (r from the last
+        // step), applied as a rate × dt; DEVIATION: capped at the terminal
+        // speed, see docs/model.md#terminal-speed; the floor stops the fall.
+        let ri = r[i];
+        let r3 = ri * ri * ri;
+        let rise = maths::min(vy[i] + m.c1 * (m.h_c - y[i]) * r3 * m.dt, m.v_max);
+        let top = y[i] + rise * m.dt;
+        let (y_free, vy_free) = if top < 0.0 { (0.0, maths::max(rise, 0.0)) } else { (top, rise) };
+        // Attached: on the floor, no vertical speed.
+        let free = phase[i] == FREE;
+        let (yi, vyi) = if free { (y_free, vy_free) } else { (y[i], 0.0) };
+        let rad = m.radius(yi, cbrt_size[i]);
+        // Walls: keep the whole bubble inside; stop the velocity into the wall.
+        let (xi, vxi) = wall(x[i] + vxi * m.dt, vxi, rad, m.width);
+        let (zi, vzi) = wall(z[i] + vzi * m.dt, vzi, rad, m.length);
+        (x[i], y[i], z[i]) = (xi, yi, zi);
+        (vx[i], vy[i], vz[i]) = (vxi, vyi, vzi);
+        r[i] = rad;
+        age[i] += m.dt;
     }
-    *x += *vx * m.dt;
-    *z += *vz * m.dt;
-    let rad = m.radius(*y, cbrt_size);
-    // Walls: keep the whole bubble inside; stop the velocity into the wall.
-    wall(x, vx, rad, m.width);
-    wall(z, vz, rad, m.length);
-    *r = rad;
-    *age += m.dt;
 }
+
+/// Bubbles from which [`Bubbles::compact`] moves its columns in parallel.
+#[cfg(feature = "parallel")]
+const COMPACT_IN_PARALLEL: usize = 1 << 16;
 
 /// Moves the runs `kept` of `col` to its front, in order, and truncates it
 /// to them; returns the new length.
@@ -371,16 +430,20 @@ fn compact_column<T: Copy>(col: &mut Vec<T>, kept: &[(usize, usize)]) -> usize {
     w
 }
 
-/// Keeps a coordinate `c` of a bubble of radius `r` inside \[0, extent\].
-#[inline]
-fn wall(c: &mut f32, v: &mut f32, r: f32, extent: f32) {
-    let (lo, hi) = if 2.0 * r < extent { (r, extent - r) } else { (extent / 2.0, extent / 2.0) };
-    if *c < lo {
-        *c = lo;
-        *v = v.max(0.0);
-    } else if *c > hi {
-        *c = hi;
-        *v = v.min(0.0);
+/// A coordinate `c` \[m\] and its velocity `v` \[m/s\] after the walls at
+/// 0 and `extent` \[m\]: the centre kept at least `r` inside (in the
+/// middle when the bubble is wider than the container), the velocity into
+/// a wall stopped.
+#[inline(always)]
+fn wall(c: f32, v: f32, r: f32, extent: f32) -> (f32, f32) {
+    let fits = 2.0 * r < extent;
+    let (lo, hi) = (if fits { r } else { extent / 2.0 }, if fits { extent - r } else { extent / 2.0 });
+    if c < lo {
+        (lo, maths::max(v, 0.0))
+    } else if c > hi {
+        (hi, maths::min(v, 0.0))
+    } else {
+        (c, v)
     }
 }
 
@@ -388,6 +451,119 @@ fn wall(c: &mut f32, v: &mut f32, r: f32, extent: f32) {
 mod tests {
     use super::*;
     use crate::rng::Pcg32;
+
+    /// One bubble's step as the model states it, branch by branch.
+    fn step_one(m: &Motion, b: &Bubbles, i: usize) -> [f32; 8] {
+        let (mut x, mut y, mut z) = (b.x[i], b.y[i], b.z[i]);
+        let (mut vx, mut vy, mut vz) = (b.vx[i] * m.decay, b.vy[i], b.vz[i] * m.decay);
+        if b.phase[i] == FREE {
+            vy = (vy + m.c1 * (m.h_c - y) * b.radius[i].powi(3) * m.dt).min(m.v_max);
+            y += vy * m.dt;
+            if y < 0.0 {
+                (y, vy) = (0.0, vy.max(0.0));
+            }
+        } else {
+            vy = 0.0;
+        }
+        x += vx * m.dt;
+        z += vz * m.dt;
+        let r = m.radius(y, b.cbrt_size[i]);
+        for (c, v, extent) in [(&mut x, &mut vx, m.width), (&mut z, &mut vz, m.length)] {
+            let (lo, hi) = if 2.0 * r < extent { (r, extent - r) } else { (extent / 2.0, extent / 2.0) };
+            if *c < lo {
+                (*c, *v) = (lo, v.max(0.0));
+            } else if *c > hi {
+                (*c, *v) = (hi, v.min(0.0));
+            }
+        }
+        [x, y, z, vx, vy, vz, r, b.age[i] + m.dt]
+    }
+
+    #[test]
+    fn integrate_matches_the_model_bubble_by_bubble() {
+        // Free and attached bubbles, rising and sinking through the floor,
+        // pushed into every wall, some wider than the container; more than
+        // one parallel task's worth.
+        let mut scene = crate::Scene::default();
+        scene.bubbles.v_max = 0.4;
+        let m = Motion::new(&scene);
+        let (w, l, h) = (m.width, m.length, m.h_c);
+        let mut rng = Pcg32::new(8, 1);
+        let n = 3 * BUBBLES_PER_TASK + 17;
+        let mut b = Bubbles::with_capacity(n);
+        for i in 0..n {
+            let p =
+                [rng.range_f32(-0.1 * w, 1.1 * w), rng.range_f32(0.0, h), rng.range_f32(-0.1 * l, 1.1 * l)];
+            let size = if i % 97 == 0 { 4_000_000_000 } else { 1 + rng.next_u32() % 5000 };
+            b.push(&m, p, size, 100.0, if i % 3 == 0 { ATTACHED } else { FREE }, i as u32);
+            (b.vx[i], b.vy[i], b.vz[i]) =
+                (rng.range_f32(-0.5, 0.5), rng.range_f32(-3.0, 1.0), rng.range_f32(-0.5, 0.5));
+        }
+        let want: Vec<[f32; 8]> = (0..n).map(|i| step_one(&m, &b, i)).collect();
+        b.integrate(&m);
+        let mut floored = 0;
+        for (i, want) in want.iter().enumerate() {
+            let got = [b.x[i], b.y[i], b.z[i], b.vx[i], b.vy[i], b.vz[i], b.radius[i], b.age[i]];
+            assert_eq!(&got, want, "bubble {i}");
+            floored += (b.phase[i] == FREE && got[1] == 0.0) as usize;
+        }
+        assert!(floored > 10, "some free bubbles should have hit the floor, {floored} did");
+    }
+
+    #[test]
+    fn pop_marks_and_reports_every_surfacing_free_bubble_in_storage_order() {
+        let m = Motion::new(&crate::Scene::default());
+        let mut rng = Pcg32::new(12, 5);
+        let n = 3 * BUBBLES_PER_TASK + 5;
+        let mut b = Bubbles::with_capacity(n);
+        for i in 0..n {
+            let p = [0.05, rng.range_f32(0.9 * m.h_c, m.h_c), 0.05];
+            b.push(
+                &m,
+                p,
+                1 + rng.next_u32() % 100,
+                100.0,
+                if i % 5 == 0 { ATTACHED } else { FREE },
+                i as u32,
+            );
+            b.kill[i] = (i % 7 == 0) as u8;
+        }
+        let want: Vec<usize> = (0..n)
+            .filter(|&i| b.kill[i] == 0 && b.phase[i] == FREE && b.y[i] + b.radius[i] >= m.h_c)
+            .collect();
+        assert!(want.len() > 100 && want.len() < n / 2, "{} of {n} should pop", want.len());
+        let mut got = Vec::new();
+        let count = b.pop(m.h_c, |_, i| got.push(i));
+        assert_eq!((count, &got), (want.len(), &want));
+        assert!(want.iter().all(|&i| b.kill[i] == 1));
+        assert_eq!(b.kill.iter().filter(|&&k| k != 0).count(), want.len() + n.div_ceil(7));
+    }
+
+    #[test]
+    fn compact_moves_every_column_on_many_bubbles_too() {
+        // Enough bubbles for the columns to move on separate threads.
+        let m = Motion::new(&crate::Scene::default());
+        let mut rng = Pcg32::new(13, 1);
+        let n = 70_001;
+        let mut b = Bubbles::with_capacity(n);
+        for i in 0..n {
+            b.push(&m, [i as f32, 0.0, 0.0], 1 + i as u32, 100.0, (i % 2) as u8, i as u32);
+            (b.vz[i], b.age[i]) = (-(i as f32), 0.5 * i as f32);
+            b.kill[i] = (rng.next_f32() < 0.05) as u8;
+        }
+        let want: Vec<u32> = (0..n as u32).filter(|&i| b.kill[i as usize] == 0).collect();
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+        pool.install(|| b.compact());
+        assert_eq!(b.id, want);
+        for (k, &i) in want.iter().enumerate() {
+            let f = i as f32;
+            assert_eq!(
+                (b.x[k], b.vz[k], b.age[k], b.size[k], b.phase[k]),
+                (f, -f, 0.5 * f, 1 + i, (i % 2) as u8)
+            );
+        }
+        assert!(b.kill.len() == want.len() && b.kill.iter().all(|&k| k == 0));
+    }
 
     #[test]
     fn compact_keeps_the_unmarked_bubbles_in_order() {
