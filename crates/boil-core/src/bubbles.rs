@@ -171,14 +171,24 @@ impl Bubbles {
     /// An attached bubble whose size exceeds `s_detach` becomes free
     /// (paper §3.2.1). Returns how many detached.
     pub fn detach(&mut self, s_detach: u32) -> usize {
-        let mut n = 0;
-        for (ph, &s) in self.phase.iter_mut().zip(&self.size) {
-            if *ph == ATTACHED && s > s_detach {
-                *ph = FREE;
-                n += 1;
+        let run = |phase: &mut [u8], size: &[u32]| {
+            let mut n = 0;
+            for (ph, &s) in phase.iter_mut().zip(size) {
+                let detaches = *ph == ATTACHED && s > s_detach;
+                *ph = if detaches { FREE } else { *ph };
+                n += detaches as usize;
             }
+            n
+        };
+        #[cfg(feature = "parallel")]
+        {
+            use rayon::prelude::*;
+            let (phase, size) =
+                (self.phase.par_chunks_mut(BUBBLES_PER_TASK), self.size.par_chunks(BUBBLES_PER_TASK));
+            phase.zip(size).map(|(ph, s)| run(ph, s)).sum()
         }
-        n
+        #[cfg(not(feature = "parallel"))]
+        run(&mut self.phase, &self.size)
     }
 
     /// Advances velocities and positions by one step, keeps bubbles inside
@@ -508,6 +518,31 @@ mod tests {
             floored += (b.phase[i] == FREE && got[1] == 0.0) as usize;
         }
         assert!(floored > 10, "some free bubbles should have hit the floor, {floored} did");
+    }
+
+    #[test]
+    fn detach_frees_exactly_the_attached_bubbles_over_the_size() {
+        let m = Motion::new(&crate::Scene::default());
+        let mut rng = Pcg32::new(14, 2);
+        let n = 2 * BUBBLES_PER_TASK + 9;
+        let mut b = Bubbles::with_capacity(n);
+        for i in 0..n {
+            b.push(
+                &m,
+                [0.05, 0.0, 0.05],
+                1 + rng.next_u32() % 200,
+                100.0,
+                if i % 4 == 0 { FREE } else { ATTACHED },
+                i as u32,
+            );
+        }
+        let want: Vec<u8> = (0..n)
+            .map(|i| if b.phase[i] == ATTACHED && b.size[i] > 150 { FREE } else { b.phase[i] })
+            .collect();
+        let detached = (0..n).filter(|&i| b.phase[i] == ATTACHED && b.size[i] > 150).count();
+        assert!(detached > 100);
+        assert_eq!(b.detach(150), detached);
+        assert_eq!(b.phase, want);
     }
 
     #[test]

@@ -129,8 +129,12 @@ struct Bump {
 /// it has grown.
 #[derive(Clone, Debug, Default)]
 pub struct Bumps {
-    list: Vec<Bump>,
+    /// The bumps of each run of [`BUMP_SCAN_RUN`] bubbles, in storage order.
+    parts: Vec<Vec<Bump>>,
 }
+
+/// Bubbles per task of the scan for bumps.
+const BUMP_SCAN_RUN: usize = 16_384;
 
 /// The bump of bubble `k`, or `None` when it is attached, deeper than th,
 /// or flat.
@@ -197,19 +201,27 @@ pub fn accumulate_bubbles(
     out: &mut [f32],
 ) {
     assert_eq!(out.len(), grid.len(), "surface field size");
-    bumps.list.clear();
     if b.is_empty() || grid.is_empty() {
         return;
     }
-    // One pass over the bubbles, in storage order; most are deeper than th.
-    bumps.list.extend((0..b.len()).filter_map(|k| bump(b, k, h_c, p)));
-    let list = &bumps.list;
+    // One pass over the bubbles, a run per task (most are deeper than th);
+    // the runs' bumps taken in order are the bumps in storage order.
+    let runs = b.len().div_ceil(BUMP_SCAN_RUN);
+    if bumps.parts.len() < runs {
+        bumps.parts.resize_with(runs, Vec::new);
+    }
+    par::for_chunks_mut(&mut bumps.parts[..runs], 1, |c, part| {
+        let k0 = c * BUMP_SCAN_RUN;
+        part[0].clear();
+        part[0].extend((k0..(k0 + BUMP_SCAN_RUN).min(b.len())).filter_map(|k| bump(b, k, h_c, p)));
+    });
+    let parts = &bumps.parts[..runs];
     let (inv_dx, inv_dz) = (1.0 / grid.dx, 1.0 / grid.dz);
     let rows = band_rows(grid.nz);
     par::for_chunks_mut(out, rows * grid.nx, |band, chunk| {
         let iz0 = band * rows;
         let iz1 = iz0 + chunk.len() / grid.nx;
-        for e in list {
+        for e in parts.iter().flatten() {
             let half = e.rho + RANGE_PAD * (e.x.abs() + e.z.abs() + e.rho);
             let (z_lo, z_hi) = node_range(e.z, half, inv_dz, grid.nz);
             for iz in z_lo.max(iz0)..z_hi.min(iz1) {
@@ -367,6 +379,29 @@ mod tests {
         let p = Surface { th: 0.0, ..params() };
         accumulate_bubbles(&cols.view(), c.water_depth, &p, &grid, &mut Bumps::default(), &mut out);
         assert!(out.iter().all(|v| *v == 0.0));
+    }
+
+    #[test]
+    fn many_bubbles_give_the_reference_bits_on_two_threads() {
+        // Several scan runs, so that their bumps must come back in storage
+        // order; most bubbles deep, some near the surface.
+        let c = Container { width: 0.3, length: 0.2, water_depth: 0.1 };
+        let grid = Grid::over(&c, 60, 40);
+        let mut rng = crate::rng::Pcg32::new(30, 2);
+        let mut cols = Cols::default();
+        for i in 0..3 * BUMP_SCAN_RUN + 11 {
+            let y = if i % 50 == 0 { rng.range_f32(0.085, 0.1) } else { rng.range_f32(0.0, 0.08) };
+            cols.push(rng.range_f32(0.0, 0.3), y, rng.range_f32(0.0, 0.2), rng.range_f32(5e-4, 4e-3), FREE);
+        }
+        let p = params();
+        let (mut fast, mut slow) = (vec![0.0; grid.len()], vec![0.0; grid.len()]);
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+        pool.install(|| {
+            accumulate_bubbles(&cols.view(), c.water_depth, &p, &grid, &mut Bumps::default(), &mut fast)
+        });
+        every_node(&cols.view(), c.water_depth, &p, &grid, &mut slow);
+        assert!(fast.iter().filter(|&&v| v != 0.0).count() > 100);
+        assert!(fast.iter().zip(&slow).all(|(a, b)| a.to_bits() == b.to_bits()));
     }
 
     #[test]
