@@ -342,10 +342,15 @@ impl Merger {
                         } as u8;
                     }
                 });
-                // Pass 2 (serial, few slots): list their pairs.
-                for s in 0..n {
-                    if self.flags[s] != 0 {
-                        let pairs = &mut self.pairs;
+                // Pass 2 (serial, few slots): list their pairs, skipping
+                // eight unflagged slots at a time.
+                let pairs = &mut self.pairs;
+                for (w, word) in self.flags.chunks(8).enumerate() {
+                    if word.iter().all(|&f| f == 0) {
+                        continue;
+                    }
+                    for (k, _) in word.iter().enumerate().filter(|(_, &f)| f != 0) {
+                        let s = 8 * w + k;
                         let i = hash.point(s);
                         owned_pairs(hash, r_cut, r_max, s, |t| {
                             let j = hash.point(t);
