@@ -211,9 +211,16 @@ pub fn accumulate_bubbles(
         bumps.parts.resize_with(runs, Vec::new);
     }
     par::for_chunks_mut(&mut bumps.parts[..runs], 1, |c, part| {
-        let k0 = c * BUMP_SCAN_RUN;
-        part[0].clear();
-        part[0].extend((k0..(k0 + BUMP_SCAN_RUN).min(b.len())).filter_map(|k| bump(b, k, h_c, p)));
+        let (k0, part) = (c * BUMP_SCAN_RUN, &mut part[0]);
+        let k1 = (k0 + BUMP_SCAN_RUN).min(b.len());
+        part.clear();
+        // bump's own first test, on this run's columns: most fail it.
+        let (phase, y) = (&b.phase[k0..k1], &b.y[k0..k1]);
+        for (k, (&ph, &y)) in (k0..k1).zip(phase.iter().zip(y)) {
+            if ph == FREE && h_c - y < p.th {
+                part.extend(bump(b, k, h_c, p));
+            }
+        }
     });
     let parts = &bumps.parts[..runs];
     let (inv_dx, inv_dz) = (1.0 / grid.dx, 1.0 / grid.dz);
