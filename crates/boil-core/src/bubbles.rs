@@ -7,6 +7,7 @@
 //! Radius: r = c2 (1 + y/h_c) ∛s (paper §3.2.3), with ∛s cached per bubble
 //! (`cbrt_size`) because s changes only when bubbles merge.
 
+use crate::drift::Anchor;
 use crate::maths;
 use crate::scene::Scene;
 use crate::view::{BubblesView, ATTACHED, FREE};
@@ -45,6 +46,12 @@ pub struct Bubbles {
     pub id: Vec<u32>,
     /// Removal mask: 1 = drop at the next [`Bubbles::compact`].
     pub kill: Vec<u8>,
+    /// Each bubble's index when merging last measured the gaps between
+    /// bubbles ([`crate::merge`]), kept through compaction and sorting, and
+    /// the stamp of that measurement. Code that fills or reorders the
+    /// public columns itself calls [`Bubbles::forget_gaps`].
+    pub(crate) anchor: Vec<Anchor>,
+    pub(crate) anchor_stamp: u64,
     /// Scratch of [`Bubbles::compact`]: the runs of bubbles it keeps.
     kept: Vec<(usize, usize)>,
     /// Scratch of [`Bubbles::pop`]: the bubbles that pop, per run of
@@ -114,6 +121,8 @@ impl Bubbles {
             phase: Vec::with_capacity(cap),
             id: Vec::with_capacity(cap),
             kill: Vec::with_capacity(cap),
+            anchor: Vec::with_capacity(cap),
+            anchor_stamp: 0,
             kept: Vec::new(),
             popping: Vec::new(),
         }
@@ -147,6 +156,7 @@ impl Bubbles {
         self.phase.push(phase);
         self.id.push(id);
         self.kill.push(0);
+        self.anchor.push(Anchor::default());
     }
 
     /// Adds one quantum generated at `temp` \[°C\] to bubble `i`.
@@ -302,8 +312,16 @@ impl Bubbles {
             &mut self.temp,
             &mut self.age,
         ];
-        let (size, id, phase) = (&mut self.size, &mut self.id, &mut self.phase);
-        let rest = |size: &mut Vec<u32>, id: &mut Vec<u32>, phase: &mut Vec<u8>| {
+        let (size, id, phase, anchor) = (&mut self.size, &mut self.id, &mut self.phase, &mut self.anchor);
+        let rest = |size: &mut Vec<u32>, id: &mut Vec<u32>, phase: &mut Vec<u8>, anchor: &mut Vec<Anchor>| {
+            // (An anchor column out of step with the others, left by code
+            // that filled the public columns itself, is dropped: merging
+            // measures every gap again.)
+            if anchor.len() == phase.len() {
+                compact_column(anchor, kept);
+            } else {
+                anchor.clear();
+            }
             compact_column(size, kept);
             compact_column(id, kept);
             compact_column(phase, kept)
@@ -315,17 +333,17 @@ impl Bubbles {
             use rayon::prelude::*;
             rayon::join(
                 || floats.into_par_iter().for_each(|c| _ = compact_column(c, kept)),
-                || rest(size, id, phase),
+                || rest(size, id, phase, anchor),
             )
             .1
         } else {
             floats.into_iter().for_each(|c| _ = compact_column(c, kept));
-            rest(size, id, phase)
+            rest(size, id, phase, anchor)
         };
         #[cfg(not(feature = "parallel"))]
         let w = {
             floats.into_iter().for_each(|c| _ = compact_column(c, kept));
-            rest(size, id, phase)
+            rest(size, id, phase, anchor)
         };
         self.kill.truncate(w);
         self.kill.fill(0);
@@ -346,6 +364,15 @@ impl Bubbles {
         self.phase.truncate(n);
         self.id.truncate(n);
         self.kill.truncate(n);
+        self.anchor.truncate(n);
+    }
+
+    /// Makes merging measure the gaps between bubbles again, after the
+    /// public columns were filled or reordered other than through these
+    /// methods and [`crate::merge::Merger::sort_storage`].
+    pub fn forget_gaps(&mut self) {
+        self.anchor.clear();
+        self.anchor_stamp = 0;
     }
 
     /// Removes every bubble.

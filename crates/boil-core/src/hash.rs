@@ -347,6 +347,23 @@ impl SpatialHash {
         }
     }
 
+    /// Calls `f(a, b)` for every run `a..b` of slots of the cubes that meet
+    /// the box `lo..=hi` \[m\] (clamped to the grid), one run per row of
+    /// x-adjacent cubes: every point inside the box, and others near it.
+    #[inline]
+    pub fn runs_in_box(&self, lo: [f32; 3], hi: [f32; 3], mut f: impl FnMut(u32, u32)) {
+        // (Coordinates below 0 clamp to the first cube: `as` saturates.)
+        let cube = |v: f32, a: usize| ((v * self.inv_cell) as u32).min(self.dims[a] as u32 - 1) as usize;
+        let [x0, y0, z0] = [0, 1, 2].map(|a| cube(lo[a], a));
+        let [x1, y1, z1] = [0, 1, 2].map(|a| cube(hi[a], a));
+        for cz in z0..=z1 {
+            for cy in y0..=y1 {
+                let row = self.linear([0, cy, cz]);
+                f(self.start[row + x0], self.start[row + x1 + 1]);
+            }
+        }
+    }
+
     /// Visits the slots of the cubes in the inclusive ranges; x-adjacent
     /// cubes are contiguous in slot order, so each x-run is one slice.
     #[inline]

@@ -34,6 +34,7 @@
 
 pub mod bspline;
 pub mod bubbles;
+mod drift;
 pub mod floor;
 pub mod hash;
 pub mod maths;

@@ -14,12 +14,26 @@
 //!   DEVIATION: the paper adds positions to velocities; this is the
 //!   dimensionally sound reading of its text, see docs/model.md#merge-velocity;
 //! - temperature size-weighted, age the older, free if either part was free.
+//!
+//! Most bubbles of a large boil rise side by side at the same speed, so
+//! the gaps between them hardly change from step to step. [`Merger::merge`]
+//! therefore measures, now and then, each bubble's gap to its nearest
+//! neighbour and keeps it with the bubble's position and radius; until the
+//! next measurement, only the bubbles that have drifted by half their gap
+//! since (relative to the common rise, and counting their growth) are
+//! searched, against each other and against the hash kept from the
+//! measurement. A pair touches only if one of its two bubbles has drifted
+//! so far, so the pairs found are exactly those of a full search
+//! (`drift.rs` gives the argument; tested step after step against the
+//! all-pairs reference).
 
 use crate::bubbles::{Bubbles, Motion, BUBBLES_PER_TASK};
+use crate::drift::{Anchor, Drift};
 use crate::hash::SpatialHash;
 use crate::maths::{self, max};
 use crate::simd::{F32x4, I32x4, IOTA};
 use crate::view::{ATTACHED, FREE};
+use std::sync::atomic::{AtomicU32, Ordering};
 
 /// How touching pairs are found.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -63,18 +77,18 @@ const EXTENT_CHUNK: usize = 16_384;
 impl Extents {
     /// Two parallel passes over fixed chunks: sums and maxima together,
     /// then r_cut; the chunks' sums are added in chunk order.
-    fn of(b: &Bubbles, parts: &mut Vec<ExtentPart>) -> Extents {
-        if b.is_empty() {
+    fn of([xs, ys, zs, rs]: [&[f32]; 4], parts: &mut Vec<ExtentPart>) -> Extents {
+        if xs.is_empty() {
             return Extents { r_cut: 0.0, r_max: 0.0, extent: [0.0; 3] };
         }
-        let n = b.len();
+        let n = xs.len();
         parts.clear();
         parts.resize(n.div_ceil(EXTENT_CHUNK), ExtentPart::default());
         crate::par::for_chunks_mut(parts, 1, |c, part| {
             let p = &mut part[0];
             let r = c * EXTENT_CHUNK..((c + 1) * EXTENT_CHUNK).min(n);
             for (((&x, &y), &z), &r) in
-                b.x[r.clone()].iter().zip(&b.y[r.clone()]).zip(&b.z[r.clone()]).zip(&b.radius[r])
+                xs[r.clone()].iter().zip(&ys[r.clone()]).zip(&zs[r.clone()]).zip(&rs[r])
             {
                 p.sum += r as f64;
                 p.r_max = max(p.r_max, r);
@@ -90,7 +104,7 @@ impl Extents {
         let limit = SMALL_RADIUS_FACTOR * (sum / n as f64) as f32;
         crate::par::for_chunks_mut(parts, 1, |c, part| {
             let r = c * EXTENT_CHUNK..((c + 1) * EXTENT_CHUNK).min(n);
-            part[0].r_cut = b.radius[r].iter().copied().filter(|&r| r <= limit).fold(0.0, max);
+            part[0].r_cut = rs[r].iter().copied().filter(|&r| r <= limit).fold(0.0, max);
         });
         let r_cut = parts.iter().fold(0.0, |m, p| max(m, p.r_cut));
         Extents { r_cut, r_max, extent }
@@ -177,6 +191,92 @@ fn owns_large_pair(hash: &SpatialHash, r_cut: f32, r_max: f32, s: usize) -> bool
     hit.any()
 }
 
+/// Whether small slot s owns a touching pair, as [`owns_small_pair`], and
+/// its gap: the least |p_s − p_t| − r_s − r_t \[m\] over the other small
+/// slots t of the 8 nearest cubes, at most `cap` (every small bubble
+/// beyond them is further than half a cube). One pass over all 8 cubes.
+#[inline]
+fn measure_small(hash: &SpatialHash, r_cut: f32, cap: f32, s: usize) -> (bool, f32) {
+    let probe = Probe::new(hash, r_cut, s);
+    let mut hit = I32x4::splat(0);
+    let mut gap = F32x4::splat(cap);
+    let (runs, count) = hash.near_runs(s);
+    for &(a, b) in &runs[..count] {
+        let end = I32x4::splat(b as i32);
+        let mut t = a as usize;
+        while t < b as usize {
+            let (idx, rt, touch) = probe.touching(hash, t);
+            let small = end.gt(idx).and(rt.le(probe.cut));
+            hit = hit.or(small.and(idx.gt(probe.me)).and(touch));
+            let other = small.and(idx.gt(probe.me).or(probe.me.gt(idx)));
+            gap = gap.min(probe.gap(hash, t).select(other, F32x4::splat(cap)));
+            t += 4;
+        }
+    }
+    let g = gap.to_array();
+    (hit.any(), g[0].min(g[1]).min(g[2].min(g[3])))
+}
+
+/// Whether large slot s owns a touching pair, as [`owns_large_pair`], and
+/// its gap: the least |p_s − p_t| − r_s − r_t \[m\] over every other slot t
+/// of its layers of cubes, at most what the layers guarantee. Also lowers
+/// `near[t]` (the bits of a non-negative gap, which order as the gap) to
+/// its gap with each small slot t closer than `limit`: the gaps of small
+/// bubbles must count their large neighbours, which their own search does
+/// not see.
+#[inline]
+fn measure_large(
+    hash: &SpatialHash,
+    r_cut: f32,
+    r_max: f32,
+    s: usize,
+    near: &[AtomicU32],
+    limit: f32,
+) -> (bool, f32) {
+    let probe = Probe::new(hash, r_cut, s);
+    let r = hash.slot(s).1;
+    let layers = ((r + r_max) / hash.cell()) as usize + 1;
+    // Every slot beyond the layers is more than layers × cell away.
+    let cap = F32x4::splat(layers as f32 * hash.cell() - r - r_max);
+    let mut hit = I32x4::splat(0);
+    let mut gap = cap;
+    hash.runs_within(s, layers, |a, b| {
+        let end = I32x4::splat(b as i32);
+        let mut t = a as usize;
+        while t < b as usize {
+            let (idx, rt, touch) = probe.touching(hash, t);
+            let other = idx.gt(probe.me).or(probe.me.gt(idx)).and(end.gt(idx));
+            let owned = other.and(rt.le(probe.cut).or(idx.gt(probe.me)));
+            hit = hit.or(owned.and(touch));
+            let g = probe.gap(hash, t);
+            gap = gap.min(g.select(other, cap));
+            let close = other.and(rt.le(probe.cut)).and(g.lt(F32x4::splat(limit)));
+            if close.any() {
+                let (g, close) = (g.to_array(), close.to_array());
+                for l in (0..4).filter(|&l| close[l] != 0) {
+                    near[t + l].fetch_min(max(g[l], 0.0).to_bits(), Ordering::Relaxed);
+                }
+            }
+            t += 4;
+        }
+    });
+    let g = gap.to_array();
+    (hit.any(), g[0].min(g[1]).min(g[2].min(g[3])))
+}
+
+/// Per slot, the least gap to a large bubble of a measurement, as the bits
+/// of a non-negative f32 (which order as the floats), lowered from many
+/// threads at once (a least value does not depend on their order). Scratch:
+/// a clone starts empty.
+#[derive(Debug, Default)]
+struct NearLarge(Vec<AtomicU32>);
+
+impl Clone for NearLarge {
+    fn clone(&self) -> Self {
+        NearLarge::default()
+    }
+}
+
 /// Slot s's position, radius and index in every lane, for testing
 /// candidates four at a time.
 struct Probe {
@@ -212,6 +312,121 @@ impl Probe {
         let d2 = dx.mul(dx).add(dy.mul(dy)).add(dz.mul(dz));
         (idx, rt, d2.le(rr.mul(rr)))
     }
+
+    /// |p_s − p_t| − r_s − r_t for slots t..t + 4 (NaN in guard slots).
+    #[inline(always)]
+    fn gap(&self, hash: &SpatialHash, t: usize) -> F32x4 {
+        let [xs, ys, zs, rs] = hash.columns();
+        let (x, y, z, rt) =
+            (F32x4::load(&xs[t..]), F32x4::load(&ys[t..]), F32x4::load(&zs[t..]), F32x4::load(&rs[t..]));
+        let (dx, dy, dz) = (self.p[0].sub(x), self.p[1].sub(y), self.p[2].sub(z));
+        dx.mul(dx).add(dy.mul(dy)).add(dz.mul(dz)).sqrt().sub(self.r.add(rt))
+    }
+}
+
+/// The displacement \[m\] that bubbles rising at the speed cap share over
+/// `steps` steps (none without a cap): what the drift of each bubble is
+/// measured against. Any common displacement would give the same pairs;
+/// this one keeps the drift of a bubble rising at the cap near zero.
+fn common_rise(m: &Motion, steps: u32) -> [f32; 3] {
+    let rise = if m.v_max.is_finite() { steps as f32 * (m.v_max * m.dt) } else { 0.0 };
+    [0.0, rise, 0.0]
+}
+
+/// The most r + g of a small bubble of a measurement \[m\]: it sees the
+/// small bubbles within half a cube, and lies further than r_max − r from
+/// every large one that does not see it.
+fn small_reach(hash: &SpatialHash, e: &Extents) -> f32 {
+    (0.5 * hash.cell() - e.r_cut).min(e.r_max)
+}
+
+/// Rounding margin of a measurement \[m\]: a thousandth of a cube, and
+/// 8e-6 of the container's largest extent (about 70 ulps of its largest
+/// coordinate); kept gaps are reduced by it.
+fn measure_margin(hash: &SpatialHash, e: &Extents) -> f32 {
+    1e-3 * hash.cell() + 8e-6 * e.extent[0].max(e.extent[1]).max(e.extent[2])
+}
+
+/// Appends the touching pairs of the built `hash` to `pairs`, each as the
+/// (smaller, larger) of the indices `index(slot)`, and sorts them. Pass 1
+/// flags the slots that own a pair (and, measuring, writes every slot's gap
+/// to `gaps`), pass 2 lists the flagged slots' pairs.
+fn search_hash(
+    hash: &SpatialHash,
+    e: &Extents,
+    measure: bool,
+    passes: &mut Passes,
+    pairs: &mut Vec<(u32, u32)>,
+    index: impl Fn(usize) -> u32,
+) {
+    let Passes { flags, gaps, near_large } = passes;
+    let (r_cut, r_max) = (e.r_cut, e.r_max);
+    let n = hash.len();
+    // Overwritten in full by pass 1.
+    flags.truncate(n);
+    flags.resize(n, 0);
+    // Pass 1 (parallel, in slot order): which slots own a pair.
+    if measure {
+        let small_reach = small_reach(hash, e);
+        gaps.truncate(n);
+        gaps.resize(n, 0.0);
+        near_large.0.truncate(n);
+        near_large.0.iter().for_each(|g| g.store(f32::INFINITY.to_bits(), Ordering::Relaxed));
+        near_large.0.resize_with(n, || AtomicU32::new(f32::INFINITY.to_bits()));
+        let near = &near_large.0[..];
+        crate::par::for_chunks_mut2(flags, gaps, BUBBLES_PER_TASK, |c, flags, gaps| {
+            let base = c * BUBBLES_PER_TASK;
+            for (k, (f, g)) in flags.iter_mut().zip(gaps).enumerate() {
+                let s = base + k;
+                let r = hash.slot(s).1;
+                let (owns, gap) = if r <= r_cut {
+                    measure_small(hash, r_cut, small_reach - r, s)
+                } else {
+                    measure_large(hash, r_cut, r_max, s, near, small_reach)
+                };
+                (*f, *g) = (owns as u8, gap);
+            }
+        });
+        // Each gap is the least of its own and of its large neighbours',
+        // less the rounding margin.
+        let margin = measure_margin(hash, e);
+        crate::par::for_chunks_mut(gaps, BUBBLES_PER_TASK, |c, gaps| {
+            for (k, g) in gaps.iter_mut().enumerate() {
+                let large = f32::from_bits(near[c * BUBBLES_PER_TASK + k].load(Ordering::Relaxed));
+                *g = max(g.min(large) - margin, 0.0);
+            }
+        });
+    } else {
+        crate::par::for_chunks_mut(flags, BUBBLES_PER_TASK, |c, flags| {
+            let base = c * BUBBLES_PER_TASK;
+            for (k, f) in flags.iter_mut().enumerate() {
+                let s = base + k;
+                *f = if hash.slot(s).1 <= r_cut {
+                    owns_small_pair(hash, r_cut, s)
+                } else {
+                    owns_large_pair(hash, r_cut, r_max, s)
+                } as u8;
+            }
+        });
+    }
+    // Pass 2 (serial, few slots): list their pairs, skipping eight
+    // unflagged slots at a time.
+    let first = pairs.len();
+    for (w, word) in flags.chunks(8).enumerate() {
+        if word.iter().all(|&f| f == 0) {
+            continue;
+        }
+        for (k, _) in word.iter().enumerate().filter(|(_, &f)| f != 0) {
+            let s = 8 * w + k;
+            let i = index(s);
+            owned_pairs(hash, r_cut, r_max, s, |t| {
+                let j = index(t);
+                pairs.push((i.min(j), i.max(j)));
+                false
+            });
+        }
+    }
+    pairs[first..].sort_unstable();
 }
 
 /// Cube side as a multiple of r_cut: a little over 4, so that two small
@@ -222,12 +437,61 @@ const CELL_PER_R_CUT: f32 = 4.1;
 /// billions of cubes per metre.
 const MIN_CELL: f32 = 1e-5;
 
+/// How a step's touching pairs were searched (see [`Merger::merge`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Search {
+    /// Every bubble searched, no gaps measured.
+    #[default]
+    Full,
+    /// Every bubble searched, and its gap measured and kept.
+    Measure,
+    /// Only the bubbles that drifted by half their kept gap searched.
+    Drifted,
+}
+
+/// Only the drifted bubbles are searched while they are at most 1 in
+/// `DRIFTED_SHARE` of all: each costs about four times what a bubble of a
+/// full search does.
+const DRIFTED_SHARE: usize = 4;
+
+/// The gaps are measured again once the bubbles that drifted since the
+/// first step after the measurement, summed over the steps, reach 1 in
+/// `REMEASURE_SHARE` of all: about what a measurement costs over a full
+/// search (bubbles accelerating off the floor drift at every step whenever
+/// they were measured; those that drifted later are settled again).
+const REMEASURE_SHARE: u64 = 2;
+
+/// A measurement that serves fewer [`Search::Drifted`] steps than this
+/// (the bubbles jostle too much for their gaps to last) is followed by
+/// [`Search::Full`] steps, 8 at first and twice as many each time it
+/// happens again in a row (at most [`MAX_BACKOFF`]).
+const MIN_SERVED: u32 = 4;
+
+/// Most [`Search::Full`] steps between tries of a measurement.
+const MAX_BACKOFF: u32 = 256;
+
 /// Merging state and reusable buffers.
 #[derive(Clone, Debug, Default)]
 pub struct Merger {
     hash: SpatialHash,
-    /// 1 where a bubble touches some bubble of higher index.
-    flags: Vec<u8>,
+    /// The kept gaps and the drifted search.
+    drift: Drift,
+    /// The buffers of the passes over the slots.
+    passes: Passes,
+    /// Steps since the gaps were measured; `None` before the first time.
+    since_measure: Option<u32>,
+    /// [`Search::Drifted`] steps the last measurement served.
+    served: u32,
+    /// Drifted bubbles at the first step after it, and the excess over
+    /// that count summed over its steps.
+    first_drifted: Option<usize>,
+    excess: u64,
+    /// [`Search::Full`] steps left before the next try of a measurement,
+    /// and how many the last back-off had.
+    cooldown: u32,
+    backoff: u32,
+    /// The last step's search.
+    last: Search,
     /// Touching pairs (i, j), i < j, sorted.
     pairs: Vec<(u32, u32)>,
     /// Union-find parents, valid for indices in `pairs` only.
@@ -240,6 +504,17 @@ pub struct Merger {
     extent_parts: Vec<ExtentPart>,
 }
 
+/// The buffers of [`search_hash`]'s passes over the slots.
+#[derive(Clone, Debug, Default)]
+struct Passes {
+    /// 1 where a slot owns a touching pair.
+    flags: Vec<u8>,
+    /// Gap of each slot in a [`Search::Measure`] step, and its gap to the
+    /// large bubbles.
+    gaps: Vec<f32>,
+    near_large: NearLarge,
+}
+
 /// One spare column per element type, swapped with the bubble columns as
 /// they are reordered (so no step allocates once they have grown).
 #[derive(Clone, Debug, Default)]
@@ -247,6 +522,7 @@ struct Scratch {
     f: Vec<f32>,
     u: Vec<u32>,
     b: Vec<u8>,
+    a: Vec<Anchor>,
 }
 
 /// Reorders `v` into `order` (`v'[k] = v[order[k]]`), through `scratch`, in
@@ -272,15 +548,15 @@ pub fn touching(b: &Bubbles, i: usize, j: usize) -> bool {
 
 impl Merger {
     /// Builds the spatial hash over `b` with cubes over 4 r_cut (see
-    /// [`Extents`]); returns r_cut and r_max.
-    fn build_hash(&mut self, b: &Bubbles) -> (f32, f32) {
-        let e = Extents::of(b, &mut self.extent_parts);
+    /// [`Extents`]), which it returns.
+    fn build_hash(&mut self, b: &Bubbles) -> Extents {
+        let e = Extents::of([&b.x, &b.y, &b.z, &b.radius], &mut self.extent_parts);
         // Small pairs touch within r_i + r_j ≤ 2 r_cut, under half a cube
         // (with a margin for rounding at the half-cube test).
         let cell = (CELL_PER_R_CUT * e.r_cut).max(MIN_CELL);
         let extent = e.extent.map(|v| v.max(MIN_CELL));
         self.hash.build(&b.x, &b.y, &b.z, &b.radius, extent, cell);
-        (e.r_cut, e.r_max)
+        e
     }
 
     /// Reorders the bubble storage into the spatial hash's slot order (by
@@ -308,6 +584,11 @@ impl Merger {
         gather(&mut b.size, order, &mut sc.u);
         gather(&mut b.id, order, &mut sc.u);
         gather(&mut b.phase, order, &mut sc.b);
+        if b.anchor.len() == order.len() {
+            gather(&mut b.anchor, order, &mut sc.a);
+        } else {
+            b.anchor.clear();
+        }
     }
 
     /// Finds all touching pairs (i < j), sorted, with `method`.
@@ -325,51 +606,97 @@ impl Merger {
                 }
             }
             MergeMethod::Hash => {
-                let (r_cut, r_max) = self.build_hash(b);
-                // Overwritten in full by pass 1.
-                self.flags.truncate(n);
-                self.flags.resize(n, 0);
+                let e = self.build_hash(b);
                 let hash = &self.hash;
-                // Pass 1 (parallel, in slot order): which slots own a pair.
-                crate::par::for_chunks_mut(&mut self.flags, BUBBLES_PER_TASK, |c, flags| {
-                    let base = c * BUBBLES_PER_TASK;
-                    for (k, f) in flags.iter_mut().enumerate() {
-                        let s = base + k;
-                        *f = if hash.slot(s).1 <= r_cut {
-                            owns_small_pair(hash, r_cut, s)
-                        } else {
-                            owns_large_pair(hash, r_cut, r_max, s)
-                        } as u8;
-                    }
-                });
-                // Pass 2 (serial, few slots): list their pairs, skipping
-                // eight unflagged slots at a time.
-                let pairs = &mut self.pairs;
-                for (w, word) in self.flags.chunks(8).enumerate() {
-                    if word.iter().all(|&f| f == 0) {
-                        continue;
-                    }
-                    for (k, _) in word.iter().enumerate().filter(|(_, &f)| f != 0) {
-                        let s = 8 * w + k;
-                        let i = hash.point(s);
-                        owned_pairs(hash, r_cut, r_max, s, |t| {
-                            let j = hash.point(t);
-                            pairs.push((i.min(j) as u32, i.max(j) as u32));
-                            false
-                        });
-                    }
-                }
-                self.pairs.sort_unstable();
+                search_hash(hash, &e, false, &mut self.passes, &mut self.pairs, |s| hash.point(s) as u32);
             }
         }
         &self.pairs
     }
 
+    /// How the last [`Merger::merge`] searched for touching pairs.
+    pub fn last_search(&self) -> Search {
+        self.last
+    }
+
+    /// The hash search of [`Merger::merge`]: finds all touching pairs (i <
+    /// j), sorted, searching only the bubbles that drifted when the kept
+    /// gaps allow it, and measuring the gaps again when too many drifted.
+    fn search(&mut self, b: &mut Bubbles, m: &Motion) {
+        self.pairs.clear();
+        let n = b.len();
+        let since = self.since_measure.map(|k| k.saturating_add(1));
+        self.since_measure = since;
+        let rise = common_rise(m, since.unwrap_or(0));
+        let search = if n < 2 {
+            Search::Full
+        } else if self.cooldown > 0 {
+            self.cooldown -= 1;
+            Search::Full
+        } else {
+            let drifted = match since {
+                Some(_) if self.drift.matches(b) => self.drift.mark(b, rise),
+                _ => n,
+            };
+            let first = *self.first_drifted.get_or_insert(drifted);
+            self.excess += drifted.saturating_sub(first) as u64;
+            if drifted * DRIFTED_SHARE <= n && self.excess * REMEASURE_SHARE < n as u64 {
+                self.served = self.served.saturating_add(1);
+                Search::Drifted
+            } else if since.is_some() && self.served < MIN_SERVED {
+                // The last measurement served too few steps: back off.
+                self.backoff = (2 * self.backoff).clamp(8, MAX_BACKOFF);
+                self.cooldown = self.backoff;
+                self.served = u32::MAX;
+                Search::Full
+            } else {
+                if self.served != u32::MAX {
+                    self.backoff = 0;
+                }
+                self.served = 0;
+                self.since_measure = Some(0);
+                (self.first_drifted, self.excess) = (None, 0);
+                Search::Measure
+            }
+        };
+        self.last = search;
+        if search == Search::Drifted {
+            // Pairs among the drifted bubbles, through a hash over them
+            // alone, then pairs of a drifted bubble with a settled one.
+            let sub = self.drift.collect(b);
+            let e = Extents::of(sub, &mut self.extent_parts);
+            let cell = (CELL_PER_R_CUT * e.r_cut).max(MIN_CELL);
+            self.hash.build(sub[0], sub[1], sub[2], sub[3], e.extent.map(|v| v.max(MIN_CELL)), cell);
+            let (drift, hash) = (&self.drift, &self.hash);
+            search_hash(hash, &e, false, &mut self.passes, &mut self.pairs, |s| drift.listed(hash.point(s)));
+            self.drift.settled_pairs(b, rise, &mut self.pairs);
+            self.pairs.sort_unstable();
+            return;
+        }
+        let e = self.build_hash(b);
+        let measure = search == Search::Measure;
+        let hash = &self.hash;
+        search_hash(hash, &e, measure, &mut self.passes, &mut self.pairs, |s| hash.point(s) as u32);
+        if measure {
+            let (margin, narrow) = (measure_margin(&self.hash, &e), small_reach(&self.hash, &e));
+            self.drift.keep(&mut self.hash, &mut self.passes.gaps, margin, narrow, b);
+        }
+    }
+
     /// Merges every group of touching bubbles (found with `method`) into its
     /// smallest-id member and marks the others in `b.kill`. Returns the
     /// number of bubbles absorbed (each one merge event).
+    ///
+    /// With the hash, each call either searches every bubble
+    /// ([`Search::Full`]), searches every bubble and measures and keeps its
+    /// gap ([`Search::Measure`]), or searches only the bubbles that drifted
+    /// by half their kept gap ([`Search::Drifted`]), whichever the counts
+    /// of drifted bubbles say is cheapest; the pairs are the same.
     pub fn merge(&mut self, b: &mut Bubbles, m: &Motion, k_merge: f32, method: MergeMethod) -> usize {
-        self.find_pairs(b, method);
+        match method {
+            MergeMethod::Hash => self.search(b, m),
+            MergeMethod::AllPairs => _ = self.find_pairs(b, method),
+        }
         if self.pairs.is_empty() {
             return 0;
         }

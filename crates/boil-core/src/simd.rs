@@ -125,6 +125,15 @@ mod imp {
             // SAFETY: SSE2 is part of the x86-64 baseline.
             F32x4(unsafe { _mm_shuffle_ps::<0x1B>(self.0, self.0) })
         }
+        /// `self` where `m` is set, `o` elsewhere.
+        #[inline(always)]
+        pub(crate) fn select(self, m: I32x4, o: Self) -> Self {
+            // SAFETY: SSE2 is part of the x86-64 baseline.
+            F32x4(unsafe {
+                let m = _mm_castsi128_ps(m.0);
+                _mm_or_ps(_mm_and_ps(m, self.0), _mm_andnot_ps(m, o.0))
+            })
+        }
     }
 
     impl I32x4 {
@@ -258,6 +267,11 @@ mod imp {
         pub(crate) fn reverse(self) -> Self {
             F32x4(i32x4_shuffle::<3, 2, 1, 0>(self.0, self.0))
         }
+        /// `self` where `m` is set, `o` elsewhere.
+        #[inline(always)]
+        pub(crate) fn select(self, m: I32x4, o: Self) -> Self {
+            F32x4(v128_bitselect(self.0, o.0, m.0))
+        }
     }
 
     impl I32x4 {
@@ -387,6 +401,11 @@ mod imp {
             let a = self.0;
             F32x4([a[3], a[2], a[1], a[0]])
         }
+        /// `self` where `m` is set, `o` elsewhere.
+        #[inline(always)]
+        pub(crate) fn select(self, m: I32x4, o: Self) -> Self {
+            F32x4([0, 1, 2, 3].map(|l| if m.0[l] != 0 { self.0[l] } else { o.0[l] }))
+        }
     }
 
     impl I32x4 {
@@ -433,6 +452,15 @@ mod imp {
     }
 }
 
+impl F32x4 {
+    /// The smaller of `self` and `o` per lane: `o` where `o < self`, else
+    /// `self` (so a NaN in `o` never wins), the same bits on every target.
+    #[inline(always)]
+    pub(crate) fn min(self, o: Self) -> Self {
+        o.select(o.lt(self), self)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -464,6 +492,9 @@ mod tests {
         assert!(F32x4::splat(1.0).le(F32x4::splat(1.0)).to_array().iter().all(|&m| m == -1));
         assert_eq!(i.to_f32().to_array(), [-3.0, 0.0, 5.0, (1 << 20) as f32]);
         assert_eq!(bits(va.reverse()), [a[3], a[2], a[1], a[0]].map(f32::to_bits));
+        let pick = I32x4::from_array([-1, 0, -1, 0]);
+        assert_eq!(bits(va.select(pick, vb)), [a[0], b[1], a[2], b[3]].map(f32::to_bits));
+        assert_eq!(bits(va.min(vb)), [b[0], a[1], b[2], a[3]].map(f32::to_bits));
         let mut s = [0.0f32; 5];
         va.store(&mut s[1..]);
         assert_eq!(F32x4::load(&s[1..]).to_array().map(f32::to_bits), a.map(f32::to_bits));

@@ -42,3 +42,23 @@ fn different_seeds_differ() {
     steps(&mut b, 30);
     assert_ne!(fingerprint(&a), fingerprint(&b));
 }
+
+#[test]
+fn kept_gaps_give_the_all_pairs_bits_in_a_vat() {
+    // A vat of bubbles rising side by side, where most steps search only
+    // the bubbles that drifted since the gaps were measured (the bubbles
+    // fill the vat and pop within the run).
+    let run = |threads: usize, merge: MergeMethod| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| {
+            let mut sim = Simulation::new(preset("vat_1e3")).unwrap();
+            sim.set_methods(Methods { merge, ..Methods::default() });
+            steps(&mut sim, 420);
+            assert!(sim.totals().merges > 100 && sim.totals().popped_bubbles > 100, "{:?}", sim.totals());
+            fingerprint(&sim)
+        })
+    };
+    let hash = run(2, MergeMethod::Hash);
+    assert_eq!(hash, run(1, MergeMethod::Hash), "one thread and two threads differ");
+    assert_eq!(hash, run(2, MergeMethod::AllPairs), "the hash and all pairs differ");
+}

@@ -2,7 +2,7 @@
 //! and does not depend on the order bubbles are stored in.
 
 use boil_core::bubbles::{Bubbles, Motion};
-use boil_core::merge::{MergeMethod, Merger};
+use boil_core::merge::{MergeMethod, Merger, Search};
 use boil_core::{Scene, ATTACHED, FREE};
 use proptest::prelude::*;
 
@@ -106,6 +106,81 @@ proptest! {
         prop_assert_eq!(&again.id, &sorted.id);
         // Merging the sorted storage gives the same bubbles.
         prop_assert_eq!(merged(b, &m, MergeMethod::Hash), merged(sorted, &m, MergeMethod::Hash));
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// Bubbles rising side by side at the speed cap, a few of them jostled,
+    /// grown or newly born each step, merged step after step by one hash
+    /// merger (which keeps the gaps it measures between steps) and, on a
+    /// copy, by the all-pairs reference: the same bubbles come out of every
+    /// step, and most steps search only the drifted bubbles.
+    #[test]
+    fn kept_gaps_merge_as_all_pairs_step_after_step(seed in any::<u64>(), n in 100usize..500) {
+        let mut scene = Scene::default();
+        scene.container.water_depth = 1.0;
+        let m = Motion::new(&scene);
+        let rise = m.v_max * m.dt;
+        let mut rng = boil_core::rng::Pcg32::new(seed, 11);
+        // About 6 mm between centres, 1 to 1.5 mm radii (and a few of 3 to
+        // 4 mm).
+        let w = 0.006 * (n as f32).cbrt();
+        let mut b = Bubbles::with_capacity(2 * n);
+        let mut next_id = 0;
+        let mut born = |b: &mut Bubbles, rng: &mut boil_core::rng::Pcg32, y: f32| {
+            let size = if rng.next_f32() < 0.03 { 20 + rng.next_u32() % 60 } else { 1 + rng.next_u32() % 3 };
+            let p = [rng.range_f32(0.0, w), y, rng.range_f32(0.0, w)];
+            b.push(&m, p, size, 100.0, FREE, next_id);
+            next_id += 1;
+        };
+        for _ in 0..n {
+            let y = rng.range_f32(0.0, w);
+            born(&mut b, &mut rng, y);
+        }
+        let mut hash = Merger::default();
+        let mut drifted_steps = 0;
+        for step in 0..40 {
+            let mut reference = b.clone();
+            let expected = Merger::default().merge(&mut reference, &m, 4.0, MergeMethod::AllPairs);
+            let merges = hash.merge(&mut b, &m, 4.0, MergeMethod::Hash);
+            prop_assert_eq!(merges, expected, "merges of step {}", step);
+            prop_assert_eq!(by_id(&b), by_id(&reference), "bubbles after step {}", step);
+            drifted_steps += (hash.last_search() == Search::Drifted) as usize;
+            b.compact();
+            if step % 13 == 12 {
+                hash.sort_storage(&mut b);
+            }
+            // Motion: the common rise; one bubble in 200 jostled by up to
+            // 1 mm along each axis, one in 200 grown by a quantum.
+            for i in 0..b.len() {
+                b.y[i] += rise;
+                if rng.next_f32() < 0.005 {
+                    b.x[i] = (b.x[i] + rng.range_f32(-1e-3, 1e-3)).max(0.0);
+                    b.y[i] += rng.range_f32(-1e-3, 1e-3);
+                    b.z[i] = (b.z[i] + rng.range_f32(-1e-3, 1e-3)).max(0.0);
+                }
+                if rng.next_f32() < 0.005 {
+                    b.grow(i, &m, 100.0);
+                }
+                b.radius[i] = m.radius(b.y[i], b.cbrt_size[i]);
+            }
+            // Births in pairs, one pair in two touching at birth (two
+            // drifted bubbles).
+            for _ in 0..b.len().div_ceil(400) {
+                born(&mut b, &mut rng, 0.0);
+                let k = b.len() - 1;
+                let (x, z) = (b.x[k], b.z[k]);
+                born(&mut b, &mut rng, 0.0);
+                if rng.next_f32() < 0.5 {
+                    let j = b.len() - 1;
+                    b.x[j] = x + 1.5e-3;
+                    b.z[j] = z;
+                }
+            }
+        }
+        prop_assert!(drifted_steps >= 20, "only {} of 40 steps searched the drifted bubbles alone", drifted_steps);
     }
 }
 
