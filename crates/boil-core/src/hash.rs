@@ -124,9 +124,27 @@ impl SpatialHash {
     /// Rebuilds the index over the points (x\[i\], y\[i\], z\[i\]) of radius r\[i\],
     /// all inside `[0, extent]`, with cubes of side at least `cell` \[m\].
     pub fn build(&mut self, x: &[f32], y: &[f32], z: &[f32], r: &[f32], extent: [f32; 3], cell: f32) {
+        self.build_with(x, y, z, r, extent, cell, MAX_CUBES_PER_POINT);
+    }
+
+    /// [`SpatialHash::build`] with at most `cubes_per_point` cubes per
+    /// point instead of [`MAX_CUBES_PER_POINT`]: for points crowded in a
+    /// small part of `extent`, where the even share would make their cubes
+    /// far larger than `cell`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn build_with(
+        &mut self,
+        x: &[f32],
+        y: &[f32],
+        z: &[f32],
+        r: &[f32],
+        extent: [f32; 3],
+        cell: f32,
+        cubes_per_point: f32,
+    ) {
         let n = x.len();
         let volume = extent[0] as f64 * extent[1] as f64 * extent[2] as f64;
-        let sparse = (volume / (MAX_CUBES_PER_POINT as f64 * n.max(1) as f64)).cbrt() as f32;
+        let sparse = (volume / (cubes_per_point as f64 * n.max(1) as f64)).cbrt() as f32;
         let floor = MIN_CUBE_FRACTION * extent[0].max(extent[1]).max(extent[2]);
         self.cell = cell.max(sparse).max(floor);
         self.inv_cell = 1.0 / self.cell;
@@ -352,6 +370,11 @@ impl SpatialHash {
     /// x-adjacent cubes: every point inside the box, and others near it.
     #[inline]
     pub fn runs_in_box(&self, lo: [f32; 3], hi: [f32; 3], mut f: impl FnMut(u32, u32)) {
+        // No point lies in a box wholly below 0 or beyond the last cube.
+        let outside = |a: usize| !(hi[a] >= 0.0 && lo[a] * self.inv_cell < self.dims[a] as f32);
+        if outside(0) || outside(1) || outside(2) {
+            return;
+        }
         // (Coordinates below 0 clamp to the first cube: `as` saturates.)
         let cube = |v: f32, a: usize| ((v * self.inv_cell) as u32).min(self.dims[a] as u32 - 1) as usize;
         let [x0, y0, z0] = [0, 1, 2].map(|a| cube(lo[a], a));
@@ -496,6 +519,33 @@ mod tests {
                     assert_eq!(seen_within[j], 1, "point {j} within 2 cells of {i}");
                 }
                 assert!(seen[j] <= 1 && seen_within[j] <= 1);
+            }
+        }
+    }
+
+    #[test]
+    fn the_runs_in_a_box_hold_every_point_inside_it_once() {
+        let mut rng = Pcg32::new(5, 1);
+        let n = 800;
+        let (x, y, z): (Vec<f32>, Vec<f32>, Vec<f32>) = (
+            (0..n).map(|_| rng.range_f32(0.0, 0.1)).collect(),
+            (0..n).map(|_| rng.range_f32(0.0, 0.05)).collect(),
+            (0..n).map(|_| rng.range_f32(0.0, 0.1)).collect(),
+        );
+        let mut h = SpatialHash::default();
+        h.build(&x, &y, &z, &vec![0.0; n], [0.1, 0.05, 0.1], 0.01);
+        // Boxes inside, across the borders, and wholly outside the points.
+        for _ in 0..300 {
+            let c = [rng.range_f32(-0.03, 0.13), rng.range_f32(-0.03, 0.08), rng.range_f32(-0.03, 0.13)];
+            let half = rng.range_f32(0.0, 0.03);
+            let (lo, hi) = (c.map(|v| v - half), c.map(|v| v + half));
+            let mut seen = vec![0u32; n];
+            h.runs_in_box(lo, hi, |a, b| seen[a as usize..b as usize].iter_mut().for_each(|v| *v += 1));
+            for (s, &seen) in seen.iter().enumerate() {
+                let (p, _) = h.slot(s);
+                let inside = (0..3).all(|a| p[a] >= lo[a] && p[a] <= hi[a]);
+                assert!(seen <= 1, "slot {s} in {seen} runs");
+                assert!(!inside || seen == 1, "slot {s} at {p:?} inside {lo:?}..{hi:?} missed");
             }
         }
     }

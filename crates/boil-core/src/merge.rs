@@ -429,6 +429,12 @@ fn search_hash(
     pairs[first..].sort_unstable();
 }
 
+/// Cubes per point at most of the hash over the drifted bubbles: they crowd
+/// near the floor (the bubbles born since the measurement, and those still
+/// speeding up), so cubes sized for an even share of the container would be
+/// many times too large.
+const DRIFTED_CUBES_PER_POINT: f32 = 8.0;
+
 /// Cube side as a multiple of r_cut: a little over 4, so that two small
 /// bubbles that touch are always within half a cube of each other.
 const CELL_PER_R_CUT: f32 = 4.1;
@@ -666,7 +672,15 @@ impl Merger {
             let sub = self.drift.collect(b);
             let e = Extents::of(sub, &mut self.extent_parts);
             let cell = (CELL_PER_R_CUT * e.r_cut).max(MIN_CELL);
-            self.hash.build(sub[0], sub[1], sub[2], sub[3], e.extent.map(|v| v.max(MIN_CELL)), cell);
+            self.hash.build_with(
+                sub[0],
+                sub[1],
+                sub[2],
+                sub[3],
+                e.extent.map(|v| v.max(MIN_CELL)),
+                cell,
+                DRIFTED_CUBES_PER_POINT,
+            );
             let (drift, hash) = (&self.drift, &self.hash);
             search_hash(hash, &e, false, &mut self.passes, &mut self.pairs, |s| drift.listed(hash.point(s)));
             self.drift.settled_pairs(b, rise, &mut self.pairs);
