@@ -71,8 +71,10 @@ pub(crate) struct Drift {
     /// over every other bubble q, less a rounding margin \[m\]; 0 when
     /// unknown), then [`GUARD_SLOTS`] NaN.
     gaps: Vec<f32>,
-    /// The slot of `kept` of each origin.
-    slot_of: Vec<u32>,
+    /// Each origin's centre, radius and gap at the measurement (x, y, z,
+    /// r, g), by origin: what [`Drift::mark`] reads for every bubble, in
+    /// one place.
+    at_origin: Vec<[f32; 5]>,
     /// The measurement's stamp, also given to the bubbles' anchors (0:
     /// none yet).
     stamp: u64,
@@ -124,8 +126,8 @@ impl Drift {
         debug_assert_eq!(hash.len(), n);
         b.anchor.truncate(n);
         b.anchor.resize(n, Anchor::default());
-        self.slot_of.truncate(n);
-        self.slot_of.resize(n, 0);
+        self.at_origin.truncate(n);
+        self.at_origin.resize(n, [0.0; 5]);
         self.wide_origin.clear();
         self.wide_columns.iter_mut().for_each(Vec::clear);
         self.wide_reach = 0.0;
@@ -133,7 +135,7 @@ impl Drift {
             let (p, r) = hash.slot(s);
             let i = hash.point(s);
             b.anchor[i] = Anchor { origin: i as u32 };
-            self.slot_of[i] = s as u32;
+            self.at_origin[i] = [p[0], p[1], p[2], r, gap];
             if r + gap > narrow {
                 self.wide_origin.push(i as u32);
                 for (c, v) in self.wide_columns.iter_mut().zip([p[0], p[1], p[2], r, gap]) {
@@ -179,8 +181,7 @@ impl Drift {
         let kept = self.kept.len();
         self.now.0.truncate(kept);
         self.now.0.resize_with(kept, || AtomicU32::new(NO_ORIGIN));
-        let (now, slot_of, gaps) = (&self.now.0[..], &self.slot_of[..], &self.gaps[..]);
-        let [x0, y0, z0, r0] = self.kept.columns();
+        let (now, at_origin) = (&self.now.0[..], &self.at_origin[..]);
         par::for_chunk_pairs_mut(&mut self.drifted, GATHER_CHUNK, &mut self.counts, 1, |c, out, count| {
             let r = c * GATHER_CHUNK..c * GATHER_CHUNK + out.len();
             let (x, y, z) = (&b.x[r.clone()], &b.y[r.clone()], &b.z[r.clone()]);
@@ -189,16 +190,14 @@ impl Drift {
             for k in 0..out.len() {
                 let origin = anchor[k].origin as usize;
                 out[k] = 1;
-                if let Some(&s) = slot_of.get(origin) {
-                    let s = s as usize;
+                if let Some(&[x0, y0, z0, r0, gap]) = at_origin.get(origin) {
                     now[origin].store((c * GATHER_CHUNK + k) as u32, Ordering::Relaxed);
-                    let (dx, dy, dz) =
-                        (x[k] - x0[s] - rise[0], y[k] - y0[s] - rise[1], z[k] - z0[s] - rise[2]);
+                    let (dx, dy, dz) = (x[k] - x0 - rise[0], y[k] - y0 - rise[1], z[k] - z0 - rise[2]);
                     // The growth counts with its sign: a bubble that shrinks
                     // widens its gaps.
-                    let moved = (dx * dx + dy * dy + dz * dz).sqrt() + (radius[k] - r0[s]);
+                    let moved = (dx * dx + dy * dy + dz * dz).sqrt() + (radius[k] - r0);
                     // (Written so that a NaN counts as drifted.)
-                    let settled = 2.0 * moved < gaps[s];
+                    let settled = 2.0 * moved < gap;
                     out[k] = (!settled) as u8;
                 }
                 drifted += out[k] as u32;
