@@ -25,7 +25,8 @@
 //! Module map (one file per part of the model, see `docs/model.md`):
 //! [`scene`] parameters and validation, [`floor`] §3.1 heating and diffusion,
 //! [`bubbles`] §3.2 particles and motion, [`hash`] the spatial hash,
-//! [`merge`] §3.2.2 merging, [`nucleation`] where generated vapour goes,
+//! [`merge`] §3.2.2 merging (searching only the bubbles that drifted since
+//! their gaps were measured, through the private `drift`), [`nucleation`] where generated vapour goes,
 //! [`waves`] §4.1 ring waves (summed by the private `wave_sum`: one table
 //! per ring, added to the ghost grid and folded back), [`reflect`] walls
 //! (ghost cells and images), [`surface`] §4 height grid and bubble effect, [`bspline`] §4.3
