@@ -193,11 +193,12 @@ impl Drift {
                 if let Some(&[x0, y0, z0, r0, gap]) = at_origin.get(origin) {
                     now[origin].store((c * GATHER_CHUNK + k) as u32, Ordering::Relaxed);
                     let (dx, dy, dz) = (x[k] - x0 - rise[0], y[k] - y0 - rise[1], z[k] - z0 - rise[2]);
-                    // The growth counts with its sign: a bubble that shrinks
-                    // widens its gaps.
-                    let moved = (dx * dx + dy * dy + dz * dz).sqrt() + (radius[k] - r0);
-                    // (Written so that a NaN counts as drifted.)
-                    let settled = 2.0 * moved < gap;
+                    // Settled while |p − p₀ − U| + r − r₀ < g/2: the growth
+                    // counts with its sign (a bubble that shrinks widens its
+                    // gaps), and the test is on squares (the rounding is
+                    // within the gap's margin). A NaN counts as drifted.
+                    let left = 0.5 * gap - (radius[k] - r0);
+                    let settled = left > 0.0 && dx * dx + dy * dy + dz * dz < left * left;
                     out[k] = (!settled) as u8;
                 }
                 drifted += out[k] as u32;
