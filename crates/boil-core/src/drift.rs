@@ -13,8 +13,8 @@
 //! and the triangle inequality gives |pᵢ − pⱼ| − rᵢ − rⱼ ≥ (gap then) − Dᵢ − Dⱼ
 //! ≥ max(gᵢ, gⱼ) − Dᵢ − Dⱼ. So two bubbles touch only if Dᵢ + Dⱼ ≥
 //! max(gᵢ, gⱼ), which needs Dᵢ ≥ gᵢ/2 or Dⱼ ≥ gⱼ/2: one of the two has
-//! drifted by half its gap. Bubbles born since have gap 0 and count as
-//! drifted from the start. The pairs of a step are then those among the
+//! drifted by half its gap. Bubbles born since have no gap kept and count
+//! as drifted from the start. The pairs of a step are then those among the
 //! drifted bubbles (found with a hash over them alone) and those of a
 //! drifted bubble with a settled one, found in the hash kept from the
 //! measurement: the settled bubble is within half its gap of where it was
@@ -25,20 +25,12 @@ use crate::bubbles::Bubbles;
 use crate::hash::{SpatialHash, GUARD_SLOTS};
 use crate::maths::max;
 use crate::merge::touching;
-use crate::par::{self, GATHER_CHUNK};
+use crate::par::{self, SharedWords, GATHER_CHUNK};
 use crate::simd::{F32x4, I32x4, IOTA};
 use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 
-/// Index now of each kept origin, written from many threads at once (each
-/// entry by the one bubble of that origin). Scratch: a clone starts empty.
-#[derive(Debug, Default)]
-struct Now(Vec<AtomicU32>);
-
-impl Clone for Now {
-    fn clone(&self) -> Self {
-        Now::default()
-    }
-}
+/// Drifted bubbles per task when pairing them with settled ones.
+const DRIFTED_PER_TASK: usize = 1024;
 
 /// Smallest extent of the hash over the wide bubbles \[m\].
 const MIN_EXTENT: f32 = 1e-5;
@@ -99,9 +91,9 @@ pub(crate) struct Drift {
     /// each chunk's end in `list`.
     counts: Vec<u32>,
     ends: Vec<usize>,
-    /// Index now of the bubble of each origin (stale where it was removed;
-    /// checked against its anchor).
-    now: Now,
+    /// Index now of the bubble of each origin, written by that bubble
+    /// (stale where it was removed; checked against its anchor).
+    now: SharedWords,
     /// x, y, z and r of the drifted bubbles, in `list` order.
     sub: [Vec<f32>; 4],
     /// 1 per drifted bubble that touches a settled one.
@@ -256,9 +248,9 @@ impl Drift {
         // Pass 1 (parallel): which drifted bubbles touch a settled one.
         let mut owns = std::mem::take(&mut self.owns);
         let this = &*self;
-        par::for_chunks_mut(&mut owns, 1024, |c, out| {
+        par::for_chunks_mut(&mut owns, DRIFTED_PER_TASK, |c, out| {
             for (k, o) in out.iter_mut().enumerate() {
-                let i = this.list[c * 1024 + k] as usize;
+                let i = this.list[c * DRIFTED_PER_TASK + k] as usize;
                 *o = this.settled_partners(b, rise, i, |_| true) as u8;
             }
         });

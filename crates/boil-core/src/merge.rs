@@ -31,6 +31,7 @@ use crate::bubbles::{Bubbles, Motion, BUBBLES_PER_TASK};
 use crate::drift::{Anchor, Drift};
 use crate::hash::SpatialHash;
 use crate::maths::{self, max};
+use crate::par::SharedWords;
 use crate::simd::{F32x4, I32x4, IOTA};
 use crate::view::{ATTACHED, FREE};
 use std::sync::atomic::{AtomicU32, Ordering};
@@ -262,19 +263,6 @@ fn measure_large(
     });
     let g = gap.to_array();
     (hit.any(), g[0].min(g[1]).min(g[2].min(g[3])))
-}
-
-/// Per slot, the least gap to a large bubble of a measurement, as the bits
-/// of a non-negative f32 (which order as the floats), lowered from many
-/// threads at once (a least value does not depend on their order). Scratch:
-/// a clone starts empty.
-#[derive(Debug, Default)]
-struct NearLarge(Vec<AtomicU32>);
-
-impl Clone for NearLarge {
-    fn clone(&self) -> Self {
-        NearLarge::default()
-    }
 }
 
 /// Slot s's position, radius and index in every lane, for testing
@@ -515,10 +503,11 @@ pub struct Merger {
 struct Passes {
     /// 1 where a slot owns a touching pair.
     flags: Vec<u8>,
-    /// Gap of each slot in a [`Search::Measure`] step, and its gap to the
-    /// large bubbles.
+    /// Gap of each slot in a [`Search::Measure`] step, and its least gap to
+    /// a large bubble, as the bits of a non-negative f32 (which order as the
+    /// floats), lowered from every thread.
     gaps: Vec<f32>,
-    near_large: NearLarge,
+    near_large: SharedWords,
 }
 
 /// One spare column per element type, swapped with the bubble columns as

@@ -70,6 +70,18 @@ where
     }
 }
 
+/// Words written from many threads at once, each by one writer or lowered
+/// to a least value (which does not depend on their order): scratch of a
+/// pass, so a clone starts empty and is filled before use.
+#[derive(Debug, Default)]
+pub(crate) struct SharedWords(pub(crate) Vec<std::sync::atomic::AtomicU32>);
+
+impl Clone for SharedWords {
+    fn clone(&self) -> Self {
+        SharedWords::default()
+    }
+}
+
 /// Items per parallel task of [`gather`] and the like.
 pub(crate) const GATHER_CHUNK: usize = 16_384;
 
