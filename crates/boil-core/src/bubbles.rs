@@ -52,8 +52,9 @@ pub struct Bubbles {
     /// public columns itself calls [`Bubbles::forget_gaps`].
     pub(crate) anchor: Vec<Anchor>,
     pub(crate) anchor_stamp: u64,
-    /// Scratch of [`Bubbles::compact`]: the runs of bubbles it keeps.
-    kept: Vec<(usize, usize)>,
+    /// Scratch of [`Bubbles::compact`]: the holes it fills and the
+    /// bubbles that fill them.
+    moves: Vec<(u32, u32)>,
     /// Scratch of [`Bubbles::pop`]: the bubbles that pop, per run of
     /// [`BUBBLES_PER_TASK`].
     popping: Vec<Vec<u32>>,
@@ -123,7 +124,7 @@ impl Bubbles {
             kill: Vec::with_capacity(cap),
             anchor: Vec::with_capacity(cap),
             anchor_stamp: 0,
-            kept: Vec::new(),
+            moves: Vec::new(),
             popping: Vec::new(),
         }
     }
@@ -275,31 +276,39 @@ impl Bubbles {
         n
     }
 
-    /// Drops the bubbles marked in `kill`, keeping the others in order.
-    /// The runs of kept bubbles are found once (eight mask bytes at a
-    /// time: few bubbles go per step), then each column moves them down.
+    /// Drops the bubbles marked in `kill`: each hole below the new length,
+    /// in ascending order, takes the last bubble kept above it. The other
+    /// bubbles stay where they are, so a step moves a few bubbles, not the
+    /// whole storage after the first hole; the order that merging relies
+    /// on comes back at the next [`crate::merge::Merger::sort_storage`].
     pub fn compact(&mut self) {
         let n = self.len();
-        let (kill, kept) = (&self.kill, &mut self.kept);
-        kept.clear();
-        let (mut from, mut i) = (0, 0);
-        while i < n {
-            if i + 8 <= n && kill[i..i + 8] == [0; 8] {
-                i += 8;
-                continue;
-            }
-            if kill[i] != 0 {
-                if from < i {
-                    kept.push((from, i));
+        let (kill, moves) = (&self.kill, &mut self.moves);
+        moves.clear();
+        // Holes found from the front, eight mask bytes at a time (few
+        // bubbles go per step), bubbles to keep from the back.
+        let (mut lo, mut hi) = (0, n);
+        loop {
+            while lo < hi && kill[lo] == 0 {
+                if lo + 8 <= hi && kill[lo..lo + 8] == [0; 8] {
+                    lo += 8;
+                } else {
+                    lo += 1;
                 }
-                from = i + 1;
             }
-            i += 1;
+            while hi > lo && kill[hi - 1] != 0 {
+                hi -= 1;
+            }
+            if lo >= hi {
+                break;
+            }
+            // kill[lo] != 0 and kill[hi − 1] == 0, hi − 1 > lo.
+            hi -= 1;
+            moves.push((lo as u32, hi as u32));
+            lo += 1;
         }
-        if from < n {
-            kept.push((from, n));
-        }
-        let kept = &self.kept[..];
+        let w = lo;
+        let moves = &self.moves[..];
         let floats = [
             &mut self.x,
             &mut self.y,
@@ -318,35 +327,37 @@ impl Bubbles {
             // that filled the public columns itself, is dropped: merging
             // measures every gap again.)
             if anchor.len() == phase.len() {
-                compact_column(anchor, kept);
+                fill_holes(anchor, moves, w);
             } else {
                 anchor.clear();
             }
-            compact_column(size, kept);
-            compact_column(id, kept);
-            compact_column(phase, kept)
+            fill_holes(size, moves, w);
+            fill_holes(id, moves, w);
+            fill_holes(phase, moves, w);
         };
-        // A column per task: the runs are short (each column moves one run
-        // per bubble removed), so the moves cost calls more than bandwidth.
+        // A column per task once there are many bubbles.
         #[cfg(feature = "parallel")]
-        let w = if n >= COMPACT_IN_PARALLEL {
+        if n >= COMPACT_IN_PARALLEL {
             use rayon::prelude::*;
             rayon::join(
-                || floats.into_par_iter().for_each(|c| _ = compact_column(c, kept)),
+                || floats.into_par_iter().for_each(|c| fill_holes(c, moves, w)),
                 || rest(size, id, phase, anchor),
-            )
-            .1
+            );
         } else {
-            floats.into_iter().for_each(|c| _ = compact_column(c, kept));
-            rest(size, id, phase, anchor)
-        };
+            floats.into_iter().for_each(|c| fill_holes(c, moves, w));
+            rest(size, id, phase, anchor);
+        }
         #[cfg(not(feature = "parallel"))]
-        let w = {
-            floats.into_iter().for_each(|c| _ = compact_column(c, kept));
-            rest(size, id, phase, anchor)
-        };
+        {
+            floats.into_iter().for_each(|c| fill_holes(c, moves, w));
+            rest(size, id, phase, anchor);
+        }
+        // Below the new length only the holes were marked.
+        for &(to, _) in moves {
+            self.kill[to as usize] = 0;
+        }
         self.kill.truncate(w);
-        self.kill.fill(0);
+        debug_assert!(self.kill.iter().all(|&k| k == 0));
     }
 
     fn truncate(&mut self, n: usize) {
@@ -453,18 +464,13 @@ fn integrate_run(
 #[cfg(feature = "parallel")]
 const COMPACT_IN_PARALLEL: usize = 1 << 16;
 
-/// Moves the runs `kept` of `col` to its front, in order, and truncates it
-/// to them; returns the new length.
-fn compact_column<T: Copy>(col: &mut Vec<T>, kept: &[(usize, usize)]) -> usize {
-    let mut w = 0;
-    for &(a, b) in kept {
-        if a != w {
-            col.copy_within(a..b, w);
-        }
-        w += b - a;
+/// Applies [`Bubbles::compact`]'s `moves` (hole, bubble) to `col` and
+/// truncates it to the `len` bubbles kept.
+fn fill_holes<T: Copy>(col: &mut Vec<T>, moves: &[(u32, u32)], len: usize) {
+    for &(to, from) in moves {
+        col[to as usize] = col[from as usize];
     }
-    col.truncate(w);
-    w
+    col.truncate(len);
 }
 
 /// A coordinate `c` \[m\] and its velocity `v` \[m/s\] after the walls at
@@ -601,6 +607,17 @@ mod tests {
         assert_eq!(b.kill.iter().filter(|&&k| k != 0).count(), want.len() + n.div_ceil(7));
     }
 
+    /// Where [`Bubbles::compact`] puts the bubbles kept under `mask`, by a
+    /// different route: the `w` kept bubbles fill slots `0..w`; a kept
+    /// bubble below `w` stays, and the holes below `w`, ascending, take
+    /// the kept bubbles from `w` on, descending.
+    fn compacted(mask: &[u8]) -> Vec<u32> {
+        let kept: Vec<u32> = (0..mask.len() as u32).filter(|&i| mask[i as usize] == 0).collect();
+        let w = kept.len() as u32;
+        let mut tail = kept.iter().copied().filter(|&i| i >= w).rev();
+        (0..w).map(|i| if mask[i as usize] == 0 { i } else { tail.next().unwrap() }).collect()
+    }
+
     #[test]
     fn compact_moves_every_column_on_many_bubbles_too() {
         // Enough bubbles for the columns to move on separate threads.
@@ -613,7 +630,7 @@ mod tests {
             (b.vz[i], b.age[i]) = (-(i as f32), 0.5 * i as f32);
             b.kill[i] = (rng.next_f32() < 0.05) as u8;
         }
-        let want: Vec<u32> = (0..n as u32).filter(|&i| b.kill[i as usize] == 0).collect();
+        let want = compacted(&b.kill);
         let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
         pool.install(|| b.compact());
         assert_eq!(b.id, want);
@@ -628,7 +645,7 @@ mod tests {
     }
 
     #[test]
-    fn compact_keeps_the_unmarked_bubbles_in_order() {
+    fn compact_fills_the_holes_from_the_back_and_moves_nothing_else() {
         let m = Motion::new(&crate::Scene::default());
         let mut rng = Pcg32::new(3, 3);
         // No mark, all marked, the ends, runs across 8-byte words, and
@@ -656,7 +673,10 @@ mod tests {
             }
             b.kill.copy_from_slice(&mask);
             b.compact();
-            let want: Vec<u32> = (0..n as u32).filter(|&i| mask[i as usize] == 0).collect();
+            let want = compacted(&mask);
+            let mut sorted = want.clone();
+            sorted.sort();
+            assert_eq!(sorted, (0..n as u32).filter(|&i| mask[i as usize] == 0).collect::<Vec<_>>());
             assert_eq!(b.id, want);
             assert_eq!(b.len(), want.len());
             for (k, &i) in want.iter().enumerate() {
