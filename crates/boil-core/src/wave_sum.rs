@@ -30,7 +30,7 @@
 use crate::par;
 use crate::simd::{F32x4, I32x4, IOTA};
 use crate::surface::{Grid, RANGE_PAD};
-use crate::waves::{half_node, ring_of, Ring, Waves};
+use crate::waves::{half_node, ring_of, Ring, Waves, PARTS};
 
 #[cfg(doc)]
 use crate::waves::{ring_add, WaveMethod};
@@ -44,9 +44,9 @@ const L: usize = 4;
 /// are never folded.
 const MARGIN: usize = L;
 
-/// The most ghost nodes held at once \[floats\]: a ghost box larger than
-/// this (high reflection orders on fine grids) is summed and folded a
-/// chunk of rows at a time, which gives the same bits.
+/// The most ghost nodes held at once per part of the waves \[floats\]: a
+/// ghost box larger than this (high reflection orders on fine grids) is
+/// summed and folded a chunk of rows at a time, which gives the same bits.
 const GHOST_BUDGET: usize = 1 << 22;
 
 /// Waves per task while the tables are built; each group of waves keeps
@@ -236,12 +236,12 @@ impl WaveSum {
             return;
         }
         // The ghost box, a chunk of rows at a time (ascending, so every
-        // container node still sums its ghost nodes in copy order): summed
-        // in one band of rows per thread, then folded onto the container.
-        // More bands measured slower: a ring's rows below and above its
-        // centre, added together, fall more often into different bands;
-        // bands of columns, which keep them together, were slower too, as
-        // every band then goes through every row of most rings.
+        // container node still sums its ghost nodes in copy order): each
+        // part of the waves summed on a box of its own, the parts added,
+        // then folded onto the container. Parts of the waves, not bands of
+        // rows, go to the threads: bands split a ring's rows below and
+        // above its centre, which are otherwise added together, and bands
+        // of columns make every band go through every row of most rings.
         let (tables, groups, ghost) = (&self.tables, &self.groups[..], &mut self.ghost);
         let width = (xs.1 - xs.0) as usize + 2 * MARGIN;
         let chunk = (budget / width).max(1) as i64;
@@ -249,14 +249,31 @@ impl WaveSum {
         while z < zs.1 {
             let z1 = (z + chunk).min(zs.1);
             let g = GhostBox { x0: xs.0, x1: xs.1, z0: z, z1, width };
-            let len = (z1 - z) as usize * width;
-            if ghost.len() < len {
-                ghost.resize(len, 0.0);
+            let box_rows = (z1 - z) as usize;
+            let len = box_rows * width;
+            if ghost.len() < PARTS * len {
+                ghost.resize(PARTS * len, 0.0);
             }
-            let rows = ((z1 - z) as usize).div_ceil(par::threads()).max(1);
-            par::for_chunks_mut(&mut ghost[..len], rows * width, |band, part| {
+            // Each part of the waves on a box of its own, in bands of rows
+            // when there are more threads than parts.
+            let bands = par::threads().div_ceil(PARTS).max(1);
+            let rows = box_rows.div_ceil(bands).max(1);
+            let bands = box_rows.div_ceil(rows);
+            let end = |k: usize| (k / bands) * len + ((k % bands + 1) * rows).min(box_rows) * width;
+            par::for_parts_mut(&mut ghost[..PARTS * len], PARTS * bands, end, |k, part| {
                 part.fill(0.0);
-                add_band(tables, groups, &g, z + (band * rows) as i64, part)
+                let z_lo = z + ((k % bands) * rows) as i64;
+                add_band(tables, groups, k / bands, &g, z_lo, part);
+            });
+            // The parts' sums, in part order, into the first.
+            let (first, rest) = ghost[..PARTS * len].split_at_mut(len);
+            let sum_rows = box_rows.div_ceil(par::threads()).max(1) * width;
+            par::for_chunks_mut(first, sum_rows, |c, into| {
+                let at = c * sum_rows;
+                for p in 0..PARTS - 1 {
+                    let from = &rest[p * len + at..][..into.len()];
+                    into.iter_mut().zip(from).for_each(|(o, v)| *o += v);
+                }
             });
             let ghost = &ghost[..len];
             let fold_rows = grid.nz.div_ceil(par::threads()).max(1);
@@ -350,16 +367,16 @@ fn fill(ring: &Ring, t: &Table, spans: &[Span], hx: f32, hz: f32, values: &mut [
     }
 }
 
-/// Adds every table to ghost rows `z_lo..` of `band` (rows of `g.width`
-/// columns from ghost column `g.x0 − MARGIN`): per wave, per table row,
-/// the one or two ghost rows it falls on (mirrored across the centre), the
-/// row's entries to the right of the centre and, mirrored, to its left
-/// (without the centre's own column twice). So every ghost node sums its
-/// terms in wave order.
-fn add_band(tables: &[Table], groups: &[Group], g: &GhostBox, z_lo: i64, band: &mut [f32]) {
+/// Adds the tables of part `part` of the waves ([`PARTS`]) to ghost rows
+/// `z_lo..` of `band` (rows of `g.width` columns from ghost column
+/// `g.x0 − MARGIN`): per wave, per table row, the one or two ghost rows it
+/// falls on (mirrored across the centre), the row's entries to the right of
+/// the centre and, mirrored, to its left (without the centre's own column
+/// twice). So every ghost node sums the part's terms in wave order.
+fn add_band(tables: &[Table], groups: &[Group], part: usize, g: &GhostBox, z_lo: i64, band: &mut [f32]) {
     let width = g.width;
     let z_hi = z_lo + (band.len() / width) as i64;
-    for (k, t) in tables.iter().enumerate() {
+    for (k, t) in tables.iter().enumerate().skip(part).step_by(PARTS) {
         if t.rows == 0 || t.zs.1 <= z_lo || t.zs.0 >= z_hi {
             continue;
         }

@@ -197,6 +197,12 @@ pub fn half_node(x: f32, spacing: f32) -> i64 {
     (x as f64 / (0.5 * spacing as f64)).round().clamp(-FAR, FAR) as i64
 }
 
+/// The waves are summed in this many interleaved parts, wave `k` in part
+/// `k mod PARTS`: every ghost node sums each part's terms in wave order,
+/// then adds the parts in order. Fixed, so that nothing depends on the
+/// thread count; the fast path sums the parts on separate threads.
+pub(crate) const PARTS: usize = 2;
+
 /// Adds every wave's ring profile, with wall images up to `order`, to `out`
 /// (a `grid`-shaped field \[m\], see [`crate::surface`] for the layout),
 /// allocating the fast method's tables each call; [`WaveSum::accumulate`]
@@ -217,9 +223,11 @@ impl WaveSum {
     /// ([`crate::reflect::fold_index`]), which is the same as adding every
     /// wall image of every ring ([`crate::reflect::image_centre`]). Each ring
     /// is centred on the point of the half-node lattice nearest its centre
-    /// ([`half_node`]). Every ghost node sums its terms in wave order, and
-    /// every node of `out` then adds its ghost nodes in copy order (z, then
-    /// x, each ascending), with either `method`, on any thread count, so the
+    /// ([`half_node`]). Every ghost node sums the terms of each of two
+    /// interleaved parts of the waves (the even-numbered and the odd) in
+    /// wave order, then adds the parts, and every node of `out` then adds
+    /// its ghost nodes in copy order (z, then x, each ascending), with
+    /// either `method`, on any thread count, so the
     /// two methods give the same bits, provided no entry of `out` is −0.0
     /// (the fast path adds +0.0 to some nodes off the rings, which is the
     /// identity for every other value; a field that starts at +0.0 and only
@@ -251,7 +259,8 @@ impl WaveSum {
 
 /// The reference: rows `iz0..` of `band`, every ghost node that folds
 /// onto them ([`crate::reflect::fold_index`]), every wave. Each ghost row
-/// is summed over every wave, then folded, copy by copy (z, then x, each
+/// is summed over each part of the waves ([`PARTS`]), the parts are added
+/// in order, and the row is folded, copy by copy (z, then x, each
 /// ascending), as the fast path does.
 fn every_node_band(w: &Waves, order: u32, grid: &Grid, iz0: usize, band: &mut [f32]) {
     let (n, side) = (order as usize, 2 * order as usize + 1);
@@ -261,20 +270,24 @@ fn every_node_band(w: &Waves, order: u32, grid: &Grid, iz0: usize, band: &mut [f
     let rings: Vec<(Ring, i64, i64)> = (0..w.len())
         .map(|k| (ring_of(w, k), half_node(w.x[k], grid.dx), half_node(w.z[k], grid.dz)))
         .collect();
-    let mut ghost = vec![0.0f32; side * nx];
+    let mut parts = vec![vec![0.0f32; side * nx]; PARTS];
     for (r, out) in band.chunks_exact_mut(nx).enumerate() {
         let iz = iz0 + r;
         for bz in 0..side {
             // Copy bz − n of the container, mirrored when that is odd.
             let ez = (bz * nz + if (bz + n) % 2 == 0 { iz } else { nz - 1 - iz }) as i64;
-            ghost.fill(0.0);
-            for (ring, mx, mz) in &rings {
+            parts.iter_mut().for_each(|p| p.fill(0.0));
+            for (k, (ring, mx, mz)) in rings.iter().enumerate() {
                 let ddz = (2 * (ez - oz) + 1 - mz) as f32 * hz;
                 let ddz2 = ddz * ddz;
-                for (ex, o) in ghost.iter_mut().enumerate() {
+                for (ex, o) in parts[k % PARTS].iter_mut().enumerate() {
                     let ddx = (2 * (ex as i64 - ox) + 1 - mx) as f32 * hx;
                     *o = ring_add(*o, ddx, ddz2, ring);
                 }
+            }
+            let (ghost, rest) = parts.split_first_mut().expect("PARTS > 0");
+            for p in rest.iter() {
+                ghost.iter_mut().zip(p).for_each(|(o, v)| *o += v);
             }
             for (ex, v) in ghost.iter().enumerate() {
                 out[fold_index(ex, nx, order)] += v;
