@@ -55,9 +55,9 @@ pub struct Bubbles {
     /// Scratch of [`Bubbles::compact`]: the holes it fills and the
     /// bubbles that fill them.
     moves: Vec<(u32, u32)>,
-    /// Scratch of [`Bubbles::pop`]: the bubbles that pop, per run of
-    /// [`BUBBLES_PER_TASK`].
-    popping: Vec<Vec<u32>>,
+    /// Scratch of [`Bubbles::pop`]: the bubbles that pop, and the number
+    /// of free bubbles left, per run of [`BUBBLES_PER_TASK`].
+    popping: Vec<(Vec<u32>, usize)>,
 }
 
 /// Constants of the motion law, derived once per step from the scene.
@@ -243,37 +243,47 @@ impl Bubbles {
 
     /// Marks every free bubble whose top reaches the still surface
     /// (y + r ≥ h_c) for removal and calls `pop(i)` for each, in storage
-    /// order. Returns the number popped.
-    pub fn pop(&mut self, h_c: f32, mut pop: impl FnMut(&Bubbles, usize)) -> usize {
+    /// order. Returns the number popped and the number of free bubbles
+    /// left unmarked, counted on the way (what remains free after the
+    /// next [`Bubbles::compact`]).
+    pub fn pop(&mut self, h_c: f32, mut pop: impl FnMut(&Bubbles, usize)) -> (usize, usize) {
         // Found in parallel, a run of bubbles per task, then popped in
         // storage order.
         let runs = self.len().div_ceil(BUBBLES_PER_TASK);
         if self.popping.len() < runs {
-            self.popping.resize_with(runs, Vec::new);
+            self.popping.resize_with(runs, Default::default);
         }
         let (kill, phase, y, radius) = (&self.kill, &self.phase, &self.y, &self.radius);
-        crate::par::for_chunks_mut(&mut self.popping[..runs], 1, |c, list| {
-            let list = &mut list[0];
+        crate::par::for_chunks_mut(&mut self.popping[..runs], 1, |c, run| {
+            let (list, free) = &mut run[0];
             list.clear();
+            *free = 0;
             let i0 = c * BUBBLES_PER_TASK;
             let n = BUBBLES_PER_TASK.min(kill.len() - i0);
             let (kill, phase, y, radius) =
                 (&kill[i0..][..n], &phase[i0..][..n], &y[i0..][..n], &radius[i0..][..n]);
             for k in 0..n {
-                if kill[k] == 0 && phase[k] == FREE && y[k] + radius[k] >= h_c {
+                let unmarked_free = kill[k] == 0 && phase[k] == FREE;
+                *free += unmarked_free as usize;
+                if unmarked_free && y[k] + radius[k] >= h_c {
                     list.push((i0 + k) as u32);
                 }
             }
+            // (Those that pop are not left.)
+            *free -= list.len();
         });
         let popping = std::mem::take(&mut self.popping);
-        let mut n = 0;
-        for &i in popping[..runs].iter().flatten() {
-            self.kill[i as usize] = 1;
-            pop(self, i as usize);
-            n += 1;
+        let (mut n, mut free) = (0, 0);
+        for (list, left) in &popping[..runs] {
+            for &i in list {
+                self.kill[i as usize] = 1;
+                pop(self, i as usize);
+                n += 1;
+            }
+            free += left;
         }
         self.popping = popping;
-        n
+        (n, free)
     }
 
     /// Drops the bubbles marked in `kill`: each hole below the new length,
@@ -601,8 +611,9 @@ mod tests {
             .collect();
         assert!(want.len() > 100 && want.len() < n / 2, "{} of {n} should pop", want.len());
         let mut got = Vec::new();
+        let free = (0..n).filter(|&i| b.kill[i] == 0 && b.phase[i] == FREE).count() - want.len();
         let count = b.pop(m.h_c, |_, i| got.push(i));
-        assert_eq!((count, &got), (want.len(), &want));
+        assert_eq!((count, &got), ((want.len(), free), &want));
         assert!(want.iter().all(|&i| b.kill[i] == 1));
         assert_eq!(b.kill.iter().filter(|&&k| k != 0).count(), want.len() + n.div_ceil(7));
     }

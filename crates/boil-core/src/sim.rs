@@ -341,7 +341,8 @@ impl Simulation {
         let h_c = self.scene.container.water_depth;
         let mut popped_quanta = 0u64;
         let (waves, wave_params, totals) = (&mut self.waves, &self.scene.waves, &mut self.totals);
-        st.popped = self.bubbles.pop(h_c, |b, i| {
+        let free;
+        (st.popped, free) = self.bubbles.pop(h_c, |b, i| {
             popped_quanta += b.size[i] as u64;
             // PAPER: §4.1, a popping bubble launches a wave of its size.
             launch_wave(waves, wave_params, totals, b.x[i], b.z[i], b.size[i]);
@@ -358,13 +359,9 @@ impl Simulation {
         self.time += dt as f64;
         self.totals.steps += 1;
         st.time = self.time;
-        for &ph in &self.bubbles.phase {
-            if ph == FREE {
-                st.bubbles_free += 1;
-            } else {
-                st.bubbles_attached += 1;
-            }
-        }
+        // (Counted while popping: another pass over the phases cost 0.8 ms
+        // a step at 10⁶ bubbles.)
+        (st.bubbles_free, st.bubbles_attached) = (free, self.bubbles.len() - free);
         st.waves = self.waves.len();
         st.floor_t = self.floor.min_mean_max();
         st.surface = min_max(&self.heights);

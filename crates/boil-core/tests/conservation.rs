@@ -1,8 +1,9 @@
 //! Vapour is conserved to the quantum: generated + injected = alive + popped,
-//! whatever merges, pops and caps happen.
+//! whatever merges, pops and caps happen; and the step's counts of bubbles
+//! are the bubbles there are.
 
 mod common;
-use boil_core::Simulation;
+use boil_core::{Simulation, FREE};
 use common::preset;
 
 fn check(sim: &Simulation) {
@@ -15,6 +16,9 @@ fn check(sim: &Simulation) {
         "vapour balance at step {}",
         t.steps
     );
+    let (st, b) = (sim.stats(), sim.bubbles());
+    let free = b.phase.iter().filter(|&&p| p == FREE).count();
+    assert_eq!((st.bubbles_free, st.bubbles_attached), (free, b.len() - free), "counts at step {}", t.steps);
 }
 
 #[test]
