@@ -75,6 +75,9 @@ struct ExtentPart {
 /// not depend on the thread count.
 const EXTENT_CHUNK: usize = 16_384;
 
+/// The fewest slots a task of the slot pass takes.
+const MIN_SLOTS_PER_TASK: usize = 256;
+
 impl Extents {
     /// Two parallel passes over fixed chunks: sums and maxima together,
     /// then r_cut; the chunks' sums are added in chunk order.
@@ -353,7 +356,10 @@ fn search_hash(
     // Overwritten in full by pass 1.
     flags.truncate(n);
     flags.resize(n, 0);
-    // Pass 1 (parallel, in slot order): which slots own a pair.
+    // Pass 1 (parallel, in slot order): which slots own a pair. A few
+    // tasks per thread even for a pot's few thousand bubbles: each slot
+    // costs some hundred cycles.
+    let chunk = n.div_ceil(4 * crate::par::threads()).clamp(MIN_SLOTS_PER_TASK, BUBBLES_PER_TASK);
     if measure {
         let small_reach = small_reach(hash, e);
         gaps.truncate(n);
@@ -362,8 +368,8 @@ fn search_hash(
         near_large.0.iter().for_each(|g| g.store(f32::INFINITY.to_bits(), Ordering::Relaxed));
         near_large.0.resize_with(n, || AtomicU32::new(f32::INFINITY.to_bits()));
         let near = &near_large.0[..];
-        crate::par::for_chunks_mut2(flags, gaps, BUBBLES_PER_TASK, |c, flags, gaps| {
-            let base = c * BUBBLES_PER_TASK;
+        crate::par::for_chunks_mut2(flags, gaps, chunk, |c, flags, gaps| {
+            let base = c * chunk;
             for (k, (f, g)) in flags.iter_mut().zip(gaps).enumerate() {
                 let s = base + k;
                 let r = hash.slot(s).1;
@@ -385,8 +391,8 @@ fn search_hash(
             }
         });
     } else {
-        crate::par::for_chunks_mut(flags, BUBBLES_PER_TASK, |c, flags| {
-            let base = c * BUBBLES_PER_TASK;
+        crate::par::for_chunks_mut(flags, chunk, |c, flags| {
+            let base = c * chunk;
             for (k, f) in flags.iter_mut().enumerate() {
                 let s = base + k;
                 *f = if hash.slot(s).1 <= r_cut {
