@@ -20,7 +20,10 @@
 //! offset `(|kx|, |kz|)` it can reach, a quarter of the annulus, and the
 //! table's rows are added to the ghost grid forwards to the right of the
 //! centre and backwards to its left, to the row below and the row above at
-//! once.
+//! once. The rows go by pairs, each pair stored over the union of its two
+//! chords: most rows of a thin ring are a couple of blocks long, and the
+//! work per row (its chord, its bounds, its short loops) costs more than
+//! its blocks, so a pair takes that work once for up to four ghost rows.
 //!
 //! Each table entry is [`ring_add`]'s term computed with the same
 //! operations, and +0.0 off the ring, so a node gets the same bits as from
@@ -99,7 +102,7 @@ struct Table {
     /// The ghost rows and columns the ring can reach, `lo..hi`.
     zs: (i64, i64),
     xs: (i64, i64),
-    /// Index of the first row's span in its [`Group::spans`].
+    /// Index of the first pair of rows' span in its [`Group::spans`].
     span0: usize,
     /// Index of the table's first value in its [`Group::values`].
     base: usize,
@@ -117,9 +120,10 @@ struct GhostBox {
     width: usize,
 }
 
-/// One table row: entries `s..e` along x (`|kx| = q0x + 2 a`), at
+/// One pair of table rows: entries `s..e` along x (`|kx| = q0x + 2 a`), at
 /// `at` onwards among the table's values, stored in whole blocks
-/// ([`Span::len`]).
+/// ([`Span::len`] entries a row), each block of the first row followed by
+/// the same block of the second.
 #[derive(Clone, Copy, Debug, Default)]
 struct Span {
     s: i32,
@@ -128,7 +132,7 @@ struct Span {
 }
 
 impl Span {
-    /// Entries stored: `e − s` rounded up to whole blocks. Those from `e`
+    /// Entries stored a row: `e − s` rounded up to whole blocks. Those from `e`
     /// on are +0.0, off the ring, unless `e` was cut at `nax`; then they
     /// are for nodes beyond the ghost grid, which the box's margin takes.
     #[inline(always)]
@@ -208,7 +212,7 @@ impl WaveSum {
                 let k = c * WAVES_PER_GROUP + i;
                 *t = table(w, k, order, grid);
                 (t.span0, t.base) = (n_spans, n_values);
-                n_spans += t.rows;
+                n_spans += t.rows.div_ceil(2);
                 if g.spans.len() < n_spans {
                     g.spans.resize(n_spans, Span::default());
                 }
@@ -323,56 +327,69 @@ fn radii(w: &Waves, k: usize) -> (f32, f32) {
     (r + wd + pad, r - wd - pad)
 }
 
-/// Fills `spans`, the rows of wave `k`'s table: in row `a` (`|kz| = q0z +
-/// 2 a`), the entries from the last one surely inside the hole to the last
-/// one that may be inside the outer radius, at most `nax`, rounded up to
-/// whole blocks.
+/// Fills `spans`, the pairs of rows of wave `k`'s table: for rows `2 p`
+/// and `2 p + 1` (`|kz| = q0z + 2 a`), the entries from the last one
+/// surely inside the hole of the second to the last one that may be inside
+/// the outer radius in the first, at most `nax`, rounded up to whole
+/// blocks. (The ring's chord only shrinks towards the centre from one row
+/// to the next, so these are the ends of the union of the two rows'
+/// chords.) Returns the number of values: two per entry.
 fn chords(t: &Table, hx: f32, hz: f32, spans: &mut [Span]) -> usize {
     let (ro2, ri2, inv_hx) = (t.ro2, t.ri2, 1.0 / hx);
     let mut at = 0;
-    for (a, span) in spans.iter_mut().enumerate() {
+    let ddz2 = |a: usize| {
         let ddz = (t.q0z + 2 * a as i32) as f32 * hz;
-        let ddz2 = ddz * ddz;
-        let (out2, in2) = (ro2 - ddz2, ri2 - ddz2);
+        ddz * ddz
+    };
+    for (p, span) in spans.iter_mut().enumerate() {
+        let (a0, a1) = (2 * p, (2 * p + 1).min(t.rows - 1));
+        let (out2, in2) = (ro2 - ddz2(a0), ri2 - ddz2(a1));
         let e = if out2 > 0.0 { count_within(t.q0x, inv_hx, out2.sqrt()).min(t.nax) } else { 0 };
         let s = if in2 > 0.0 { count_within(t.q0x, inv_hx, in2.sqrt()).min(e) } else { 0 };
         *span = Span { s, e, at: at as u32 };
-        at += span.len();
+        at += 2 * span.len();
     }
     at
 }
 
-/// Fills `values` with one wave's table: per row, the term of [`ring_add`]
-/// at every entry of its span, +0.0 off the ring.
+/// Fills `values` with one wave's table: per pair of rows, per block of
+/// its span, the block of the first row then that of the second, the
+/// term of [`ring_add`] at every entry, +0.0 off the ring.
 fn fill(ring: &Ring, t: &Table, spans: &[Span], hx: f32, hz: f32, values: &mut [f32]) {
     let lanes = RingLanes::of(ring);
     let p = &lanes.p;
     let (hx4, one) = (F32x4::splat(hx), F32x4::splat(1.0));
     let step = I32x4::from_array(IOTA.map(|l| 2 * l));
-    for (a, span) in spans.iter().enumerate() {
-        let ddz = (t.q0z + 2 * a as i32) as f32 * hz;
-        let ddz2 = F32x4::splat(ddz * ddz);
-        let row = &mut values[span.at as usize..][..span.len()];
-        for (b, cell) in row.chunks_exact_mut(L).enumerate() {
+    for (pair, span) in spans.iter().enumerate() {
+        let ddz2 = [2 * pair, 2 * pair + 1].map(|a| {
+            let ddz = (t.q0z + 2 * a as i32) as f32 * hz;
+            F32x4::splat(ddz * ddz)
+        });
+        let row = &mut values[span.at as usize..][..2 * span.len()];
+        for (b, cells) in row.chunks_exact_mut(2 * L).enumerate() {
             let kx = I32x4::splat(t.q0x + 2 * (span.s + (b * L) as i32)).add(step);
             let ddx = kx.to_f32().mul(hx4);
-            let d = ddx.mul(ddx).add(ddz2).sqrt();
-            let u = d.sub(lanes.r).mul(lanes.inv_w);
-            let u2 = u.mul(u);
-            let poly = p[0].add(u2.mul(p[1].add(u2.mul(p[2].add(u2.mul(p[3].add(u2.mul(p[4]))))))));
-            // sin_pi_scaled: u (1 − u²) p(u²), kept where u² < 1.
-            let term = u.mul(one.sub(u2)).mul(poly);
-            term.and(u2.lt(one)).store(cell);
+            let ddx2 = ddx.mul(ddx);
+            for (cell, ddz2) in cells.chunks_exact_mut(L).zip(ddz2) {
+                let d = ddx2.add(ddz2).sqrt();
+                let u = d.sub(lanes.r).mul(lanes.inv_w);
+                let u2 = u.mul(u);
+                let poly = p[0].add(u2.mul(p[1].add(u2.mul(p[2].add(u2.mul(p[3].add(u2.mul(p[4]))))))));
+                // sin_pi_scaled: u (1 − u²) p(u²), kept where u² < 1.
+                let term = u.mul(one.sub(u2)).mul(poly);
+                term.and(u2.lt(one)).store(cell);
+            }
         }
     }
 }
 
 /// Adds the tables of part `part` of the waves ([`PARTS`]) to ghost rows
 /// `z_lo..` of `band` (rows of `g.width` columns from ghost column
-/// `g.x0 − MARGIN`): per wave, per table row, the one or two ghost rows it
-/// falls on (mirrored across the centre), the row's entries to the right of
-/// the centre and, mirrored, to its left (without the centre's own column
-/// twice). So every ghost node sums the part's terms in wave order.
+/// `g.x0 − MARGIN`): per wave, per pair of table rows, the ghost rows each
+/// row falls on (mirrored across the centre), the row's entries to the
+/// right of the centre and, mirrored, to its left (without the centre's
+/// own column twice). So every ghost node sums the part's terms in wave
+/// order.
 fn add_band(tables: &[Table], groups: &[Group], part: usize, g: &GhostBox, z_lo: i64, band: &mut [f32]) {
     let width = g.width;
     let z_hi = z_lo + (band.len() / width) as i64;
@@ -381,42 +398,54 @@ fn add_band(tables: &[Table], groups: &[Group], part: usize, g: &GhostBox, z_lo:
             continue;
         }
         let group = &groups[k / WAVES_PER_GROUP];
-        let (spans, values) = (&group.spans[t.span0..][..t.rows], &group.values[t.base..]);
+        let pairs = t.rows.div_ceil(2);
+        let (spans, values) = (&group.spans[t.span0..][..pairs], &group.values[t.base..]);
         let rows = t.rows as i64;
         // Table rows on ghost rows below the centre (b0 − a) and above it
         // (u0 + a, from a = 1 when the centre's row is a = 0 below).
         let below = ((t.b0 - z_hi + 1).max(0), (t.b0 - z_lo + 1).min(rows));
         let above = ((z_lo - t.u0).max(1 - t.q0z as i64), (z_hi - t.u0).min(rows));
-        let (both_lo, both_hi) = (below.0.max(above.0), below.1.min(above.1));
+        let (lo, hi) = match (below.0 < below.1, above.0 < above.1) {
+            (true, true) => (below.0.min(above.0), below.1.max(above.1)),
+            (true, false) => below,
+            (false, true) => above,
+            (false, false) => continue,
+        };
         let row = |r: i64| ((r - z_lo) as usize) * width;
-        if both_lo < both_hi {
-            for a in both_lo..both_hi {
-                // Below comes first in the band: b0 − a < u0 + a.
-                let (low, high) = band.split_at_mut(row(t.u0 + a));
-                let rows = [&mut low[row(t.b0 - a)..][..width], &mut high[..width]];
-                row_chords(rows, t, spans[a as usize], values, g);
+        for p in lo / 2..(hi + 1) / 2 {
+            let span = spans[p as usize];
+            let (a0, a1) = (2 * p, 2 * p + 1);
+            let has = |range: (i64, i64), a: i64| range.0 <= a && a < range.1;
+            if has(below, a0) && has(below, a1) && has(above, a0) && has(above, a1) {
+                // Ghost rows b0 − a1 < b0 − a0 < u0 + a0 < u0 + a1.
+                let (rest, r3) = band.split_at_mut(row(t.u0 + a1));
+                let (rest, r2) = rest.split_at_mut(row(t.u0 + a0));
+                let (rest, r1) = rest.split_at_mut(row(t.b0 - a0));
+                let r0 = &mut rest[row(t.b0 - a1)..];
+                let rows = [&mut r0[..width], &mut r1[..width], &mut r2[..width], &mut r3[..width]];
+                row_chords(rows, [1, 0, 0, 1], t, span, values, g);
+                continue;
             }
-        }
-        for a in below.0..below.1 {
-            if !(both_lo <= a && a < both_hi) {
-                row_chords([&mut band[row(t.b0 - a)..][..width]], t, spans[a as usize], values, g);
-            }
-        }
-        for a in above.0..above.1 {
-            if !(both_lo <= a && a < both_hi) {
-                row_chords([&mut band[row(t.u0 + a)..][..width]], t, spans[a as usize], values, g);
+            for (a, sel) in [(a0, 0), (a1, 1)] {
+                for (range, r) in [(below, t.b0 - a), (above, t.u0 + a)] {
+                    if has(range, a) {
+                        row_chords([&mut band[row(r)..][..width]], [sel], t, span, values, g);
+                    }
+                }
             }
         }
     }
 }
 
-/// Adds table row `span` of `t` (whose values are `values`) to the `N`
-/// ghost rows `rows` (buffer rows of `g`): its entries to the right of the
-/// centre and, mirrored, to its left (without the centre's own column
-/// twice), in whole stored blocks, those beyond the box's columns left out.
+/// Adds a pair of table rows, `span` of `t` (whose values are `values`),
+/// to the `N` ghost rows `rows` (buffer rows of `g`), row `sel[i]` of the
+/// pair to `rows[i]`: its entries to the right of the centre and,
+/// mirrored, to its left (without the centre's own column twice), in whole
+/// stored blocks, those beyond the box's columns left out.
 #[inline(always)]
 fn row_chords<const N: usize>(
     mut rows: [&mut [f32]; N],
+    sel: [usize; N],
     t: &Table,
     span: Span,
     values: &[f32],
@@ -437,9 +466,9 @@ fn row_chords<const N: usize>(
     );
     if lo < hi {
         let (lo, hi) = (lo as usize, hi as usize);
-        let vals = &values[v0 + L * lo..v0 + L * hi];
+        let vals = &values[v0 + 2 * L * lo..v0 + 2 * L * hi];
         let at = (start - c0) as usize;
-        add_blocks(&mut rows, vals, at + L * lo);
+        add_blocks(&mut rows, sel, vals, at + L * lo);
     }
     // Left of it: block b, reversed, puts entry s + 4 b + 3 − l on column
     // l0 − s − 4 b − 3 + l; the centre's own column (entry 0 when q0x = 0,
@@ -450,9 +479,9 @@ fn row_chords<const N: usize>(
     if lo < hi {
         let (mut lo, hi) = (lo as usize, hi as usize);
         if lo == 0 && s == 0 && t.q0x == 0 {
-            let v = F32x4::load(&values[v0..]).reverse().and(I32x4::from_array([-1, -1, -1, 0]));
             let at = (start - c0) as usize;
-            for r in rows.iter_mut() {
+            for (r, &k) in rows.iter_mut().zip(&sel) {
+                let v = F32x4::load(&values[v0 + L * k..]).reverse().and(I32x4::from_array([-1, -1, -1, 0]));
                 let cell = &mut r[at..];
                 F32x4::load(cell).add(v).store(cell);
             }
@@ -461,38 +490,41 @@ fn row_chords<const N: usize>(
         if lo < hi {
             // Block b lands on column start − 4 b: blocks lo..hi cover
             // the columns from start − 4 (hi − 1), leftmost last.
-            let vals = &values[v0 + L * lo..v0 + L * hi];
-            add_blocks_rev(&mut rows, vals, (start - c0) as usize + L - L * hi);
+            let vals = &values[v0 + 2 * L * lo..v0 + 2 * L * hi];
+            add_blocks_rev(&mut rows, sel, vals, (start - c0) as usize + L - L * hi);
         }
     }
 }
 
-/// `row[at + i] += vals[i]` in each of `rows`, `vals` being whole blocks.
+/// `rows[i][at + 4 b + l] += vals[8 b + 4 sel[i] + l]`: the blocks of row
+/// `sel[i]` of a pair (`vals` holding whole blocks of both, interleaved)
+/// added forwards.
 #[inline(always)]
-fn add_blocks<const N: usize>(rows: &mut [&mut [f32]; N], vals: &[f32], at: usize) {
-    let n = vals.len();
+fn add_blocks<const N: usize>(rows: &mut [&mut [f32]; N], sel: [usize; N], vals: &[f32], at: usize) {
+    let n = vals.len() / 2;
     let mut dst = rows.each_mut().map(|r| &mut r[at..at + n]);
-    for (b, v) in vals.chunks_exact(L).enumerate() {
-        let v = F32x4::load(v);
-        for d in dst.iter_mut() {
+    for (b, v) in vals.chunks_exact(2 * L).enumerate() {
+        let v = [F32x4::load(v), F32x4::load(&v[L..])];
+        for (d, &k) in dst.iter_mut().zip(&sel) {
             let d = &mut d[b * L..b * L + L];
-            F32x4::load(d).add(v).store(d);
+            F32x4::load(d).add(v[k]).store(d);
         }
     }
 }
 
-/// `row[at + len − 1 − i] += vals[i]` in each of `rows`, `vals` being
-/// whole blocks: the blocks in reverse order, each reversed.
+/// `rows[i][at + n − 1 − (4 b + l)] += vals[8 b + 4 sel[i] + l]` with `n`
+/// the entries of one row: the blocks of row `sel[i]` of a pair in
+/// reverse order, each reversed.
 #[inline(always)]
-fn add_blocks_rev<const N: usize>(rows: &mut [&mut [f32]; N], vals: &[f32], at: usize) {
-    let n = vals.len();
+fn add_blocks_rev<const N: usize>(rows: &mut [&mut [f32]; N], sel: [usize; N], vals: &[f32], at: usize) {
+    let n = vals.len() / 2;
     let mut dst = rows.each_mut().map(|r| &mut r[at..at + n]);
-    for (b, v) in vals.chunks_exact(L).enumerate() {
-        let v = F32x4::load(v).reverse();
+    for (b, v) in vals.chunks_exact(2 * L).enumerate() {
+        let v = [F32x4::load(v).reverse(), F32x4::load(&v[L..]).reverse()];
         let o = n - L - b * L;
-        for d in dst.iter_mut() {
+        for (d, &k) in dst.iter_mut().zip(&sel) {
             let d = &mut d[o..o + L];
-            F32x4::load(d).add(v).store(d);
+            F32x4::load(d).add(v[k]).store(d);
         }
     }
 }
