@@ -20,10 +20,11 @@
 //! offset `(|kx|, |kz|)` it can reach, a quarter of the annulus, and the
 //! table's rows are added to the ghost grid forwards to the right of the
 //! centre and backwards to its left, to the row below and the row above at
-//! once. The rows go by pairs, each pair stored over the union of its two
-//! chords: most rows of a thin ring are a couple of blocks long, and the
-//! work per row (its chord, its bounds, its short loops) costs more than
-//! its blocks, so a pair takes that work once for up to four ghost rows.
+//! once. The rows go by groups of [`R`], each group stored over the union
+//! of its rows' chords: most rows of a thin ring are a couple of blocks
+//! long, and the work per row (its chord, its bounds, its short loops)
+//! costs more than its blocks, so a group takes that work once for up to
+//! `2 R` ghost rows.
 //!
 //! Each table entry is [`ring_add`]'s term computed with the same
 //! operations, and +0.0 off the ring, so a node gets the same bits as from
@@ -40,6 +41,12 @@ use crate::waves::{ring_add, WaveMethod};
 
 /// Nodes per block: one vector of [`F32x4`].
 const L: usize = 4;
+
+/// Table rows stored and added together, over the union of their chords.
+const R: usize = 4;
+
+/// The ghost rows a group of [`R`] table rows can fall on.
+const R2: usize = 2 * R;
 
 /// Buffer columns either side of the ghost box: a chord cut at the box's
 /// edge is added in whole blocks, which reach up to `L − 1` nodes beyond
@@ -102,7 +109,8 @@ struct Table {
     /// The ghost rows and columns the ring can reach, `lo..hi`.
     zs: (i64, i64),
     xs: (i64, i64),
-    /// Index of the first pair of rows' span in its [`Group::spans`].
+    /// Index of the span of its first group of rows in its
+    /// [`Group::spans`].
     span0: usize,
     /// Index of the table's first value in its [`Group::values`].
     base: usize,
@@ -120,10 +128,10 @@ struct GhostBox {
     width: usize,
 }
 
-/// One pair of table rows: entries `s..e` along x (`|kx| = q0x + 2 a`), at
-/// `at` onwards among the table's values, stored in whole blocks
-/// ([`Span::len`] entries a row), each block of the first row followed by
-/// the same block of the second.
+/// One group of [`R`] table rows: entries `s..e` along x (`|kx| = q0x +
+/// 2 a`), at `at` onwards among the table's values, stored in whole blocks
+/// ([`Span::len`] entries a row), block by block, each block of the
+/// group's first row followed by the same block of every other row.
 #[derive(Clone, Copy, Debug, Default)]
 struct Span {
     s: i32,
@@ -212,7 +220,7 @@ impl WaveSum {
                 let k = c * WAVES_PER_GROUP + i;
                 *t = table(w, k, order, grid);
                 (t.span0, t.base) = (n_spans, n_values);
-                n_spans += t.rows.div_ceil(2);
+                n_spans += t.rows.div_ceil(R);
                 if g.spans.len() < n_spans {
                     g.spans.resize(n_spans, Span::default());
                 }
@@ -327,13 +335,13 @@ fn radii(w: &Waves, k: usize) -> (f32, f32) {
     (r + wd + pad, r - wd - pad)
 }
 
-/// Fills `spans`, the pairs of rows of wave `k`'s table: for rows `2 p`
-/// and `2 p + 1` (`|kz| = q0z + 2 a`), the entries from the last one
-/// surely inside the hole of the second to the last one that may be inside
-/// the outer radius in the first, at most `nax`, rounded up to whole
-/// blocks. (The ring's chord only shrinks towards the centre from one row
-/// to the next, so these are the ends of the union of the two rows'
-/// chords.) Returns the number of values: two per entry.
+/// Fills `spans`, the groups of [`R`] rows of wave `k`'s table: for rows
+/// `R p` to `R p + R − 1` (`|kz| = q0z + 2 a`), the entries from the last
+/// one surely inside the hole of the last row to the last one that may be
+/// inside the outer radius in the first, at most `nax`, rounded up to
+/// whole blocks. (The ring's chord only shrinks towards the centre from
+/// one row to the next, so these are the ends of the union of the rows'
+/// chords.) Returns the number of values: `R` per entry.
 fn chords(t: &Table, hx: f32, hz: f32, spans: &mut [Span]) -> usize {
     let (ro2, ri2, inv_hx) = (t.ro2, t.ri2, 1.0 / hx);
     let mut at = 0;
@@ -342,31 +350,31 @@ fn chords(t: &Table, hx: f32, hz: f32, spans: &mut [Span]) -> usize {
         ddz * ddz
     };
     for (p, span) in spans.iter_mut().enumerate() {
-        let (a0, a1) = (2 * p, (2 * p + 1).min(t.rows - 1));
+        let (a0, a1) = (R * p, (R * p + R - 1).min(t.rows - 1));
         let (out2, in2) = (ro2 - ddz2(a0), ri2 - ddz2(a1));
         let e = if out2 > 0.0 { count_within(t.q0x, inv_hx, out2.sqrt()).min(t.nax) } else { 0 };
         let s = if in2 > 0.0 { count_within(t.q0x, inv_hx, in2.sqrt()).min(e) } else { 0 };
         *span = Span { s, e, at: at as u32 };
-        at += 2 * span.len();
+        at += R * span.len();
     }
     at
 }
 
-/// Fills `values` with one wave's table: per pair of rows, per block of
-/// its span, the block of the first row then that of the second, the
-/// term of [`ring_add`] at every entry, +0.0 off the ring.
+/// Fills `values` with one wave's table: per group of rows, per block of
+/// its span, that block of each row in turn, the term of [`ring_add`] at
+/// every entry, +0.0 off the ring.
 fn fill(ring: &Ring, t: &Table, spans: &[Span], hx: f32, hz: f32, values: &mut [f32]) {
     let lanes = RingLanes::of(ring);
     let p = &lanes.p;
     let (hx4, one) = (F32x4::splat(hx), F32x4::splat(1.0));
     let step = I32x4::from_array(IOTA.map(|l| 2 * l));
-    for (pair, span) in spans.iter().enumerate() {
-        let ddz2 = [2 * pair, 2 * pair + 1].map(|a| {
-            let ddz = (t.q0z + 2 * a as i32) as f32 * hz;
+    for (group, span) in spans.iter().enumerate() {
+        let ddz2: [F32x4; R] = std::array::from_fn(|j| {
+            let ddz = (t.q0z + 2 * (R * group + j) as i32) as f32 * hz;
             F32x4::splat(ddz * ddz)
         });
-        let row = &mut values[span.at as usize..][..2 * span.len()];
-        for (b, cells) in row.chunks_exact_mut(2 * L).enumerate() {
+        let row = &mut values[span.at as usize..][..R * span.len()];
+        for (b, cells) in row.chunks_exact_mut(R * L).enumerate() {
             let kx = I32x4::splat(t.q0x + 2 * (span.s + (b * L) as i32)).add(step);
             let ddx = kx.to_f32().mul(hx4);
             let ddx2 = ddx.mul(ddx);
@@ -385,7 +393,7 @@ fn fill(ring: &Ring, t: &Table, spans: &[Span], hx: f32, hz: f32, values: &mut [
 
 /// Adds the tables of part `part` of the waves ([`PARTS`]) to ghost rows
 /// `z_lo..` of `band` (rows of `g.width` columns from ghost column
-/// `g.x0 − MARGIN`): per wave, per pair of table rows, the ghost rows each
+/// `g.x0 − MARGIN`): per wave, per group of table rows, the ghost rows each
 /// row falls on (mirrored across the centre), the row's entries to the
 /// right of the centre and, mirrored, to its left (without the centre's
 /// own column twice). So every ghost node sums the part's terms in wave
@@ -398,8 +406,7 @@ fn add_band(tables: &[Table], groups: &[Group], part: usize, g: &GhostBox, z_lo:
             continue;
         }
         let group = &groups[k / WAVES_PER_GROUP];
-        let pairs = t.rows.div_ceil(2);
-        let (spans, values) = (&group.spans[t.span0..][..pairs], &group.values[t.base..]);
+        let (spans, values) = (&group.spans[t.span0..][..t.rows.div_ceil(R)], &group.values[t.base..]);
         let rows = t.rows as i64;
         // Table rows on ghost rows below the centre (b0 − a) and above it
         // (u0 + a, from a = 1 when the centre's row is a = 0 below).
@@ -412,24 +419,28 @@ fn add_band(tables: &[Table], groups: &[Group], part: usize, g: &GhostBox, z_lo:
             (false, false) => continue,
         };
         let row = |r: i64| ((r - z_lo) as usize) * width;
-        for p in lo / 2..(hi + 1) / 2 {
+        let has = |range: (i64, i64), a: i64| range.0 <= a && a < range.1;
+        let r64 = R as i64;
+        for p in lo / r64..(hi + r64 - 1) / r64 {
             let span = spans[p as usize];
-            let (a0, a1) = (2 * p, 2 * p + 1);
-            let has = |range: (i64, i64), a: i64| range.0 <= a && a < range.1;
-            if has(below, a0) && has(below, a1) && has(above, a0) && has(above, a1) {
-                // Ghost rows b0 − a1 < b0 − a0 < u0 + a0 < u0 + a1.
-                let (rest, r3) = band.split_at_mut(row(t.u0 + a1));
-                let (rest, r2) = rest.split_at_mut(row(t.u0 + a0));
-                let (rest, r1) = rest.split_at_mut(row(t.b0 - a0));
-                let r0 = &mut rest[row(t.b0 - a1)..];
-                let rows = [&mut r0[..width], &mut r1[..width], &mut r2[..width], &mut r3[..width]];
-                row_chords(rows, [1, 0, 0, 1], t, span, values, g);
+            let a0 = r64 * p;
+            if has(below, a0 + r64 - 1) && has(above, a0) && has(below, a0) && has(above, a0 + r64 - 1) {
+                // Every row of the group below and above the centre:
+                // ghost rows b0 − a0 − R + 1 < … < b0 − a0 < u0 + a0 < … <
+                // u0 + a0 + R − 1.
+                let at: [usize; R2] = std::array::from_fn(|i| {
+                    let j = i as i64;
+                    row(if j < r64 { t.b0 - a0 - (r64 - 1 - j) } else { t.u0 + a0 + (j - r64) })
+                });
+                let sel: [usize; R2] = std::array::from_fn(|i| if i < R { R - 1 - i } else { i - R });
+                row_chords(rows_at(band, at, width), sel, t, span, values, g);
                 continue;
             }
-            for (a, sel) in [(a0, 0), (a1, 1)] {
+            for j in 0..R {
+                let a = a0 + j as i64;
                 for (range, r) in [(below, t.b0 - a), (above, t.u0 + a)] {
                     if has(range, a) {
-                        row_chords([&mut band[row(r)..][..width]], [sel], t, span, values, g);
+                        row_chords([&mut band[row(r)..][..width]], [j], t, span, values, g);
                     }
                 }
             }
@@ -437,9 +448,22 @@ fn add_band(tables: &[Table], groups: &[Group], part: usize, g: &GhostBox, z_lo:
     }
 }
 
-/// Adds a pair of table rows, `span` of `t` (whose values are `values`),
+/// The `N` rows of `width` values of `band` starting at `at` (ascending,
+/// each at least `width` after the one before).
+#[inline(always)]
+fn rows_at<const N: usize>(band: &mut [f32], at: [usize; N], width: usize) -> [&mut [f32]; N] {
+    let (mut rest, mut base) = (band, 0);
+    std::array::from_fn(|i| {
+        let (_, tail) = std::mem::take(&mut rest).split_at_mut(at[i] - base);
+        let (row, tail) = tail.split_at_mut(width);
+        (rest, base) = (tail, at[i] + width);
+        row
+    })
+}
+
+/// Adds a group of table rows, `span` of `t` (whose values are `values`),
 /// to the `N` ghost rows `rows` (buffer rows of `g`), row `sel[i]` of the
-/// pair to `rows[i]`: its entries to the right of the centre and,
+/// group to `rows[i]`: its entries to the right of the centre and,
 /// mirrored, to its left (without the centre's own column twice), in whole
 /// stored blocks, those beyond the box's columns left out.
 #[inline(always)]
@@ -466,7 +490,7 @@ fn row_chords<const N: usize>(
     );
     if lo < hi {
         let (lo, hi) = (lo as usize, hi as usize);
-        let vals = &values[v0 + 2 * L * lo..v0 + 2 * L * hi];
+        let vals = &values[v0 + R * L * lo..v0 + R * L * hi];
         let at = (start - c0) as usize;
         add_blocks(&mut rows, sel, vals, at + L * lo);
     }
@@ -490,21 +514,21 @@ fn row_chords<const N: usize>(
         if lo < hi {
             // Block b lands on column start − 4 b: blocks lo..hi cover
             // the columns from start − 4 (hi − 1), leftmost last.
-            let vals = &values[v0 + 2 * L * lo..v0 + 2 * L * hi];
+            let vals = &values[v0 + R * L * lo..v0 + R * L * hi];
             add_blocks_rev(&mut rows, sel, vals, (start - c0) as usize + L - L * hi);
         }
     }
 }
 
-/// `rows[i][at + 4 b + l] += vals[8 b + 4 sel[i] + l]`: the blocks of row
-/// `sel[i]` of a pair (`vals` holding whole blocks of both, interleaved)
-/// added forwards.
+/// `rows[i][at + 4 b + l] += vals[4 (R b + sel[i]) + l]`: the blocks of
+/// row `sel[i]` of a group (`vals` holding whole blocks of every row,
+/// interleaved) added forwards.
 #[inline(always)]
 fn add_blocks<const N: usize>(rows: &mut [&mut [f32]; N], sel: [usize; N], vals: &[f32], at: usize) {
-    let n = vals.len() / 2;
+    let n = vals.len() / R;
     let mut dst = rows.each_mut().map(|r| &mut r[at..at + n]);
-    for (b, v) in vals.chunks_exact(2 * L).enumerate() {
-        let v = [F32x4::load(v), F32x4::load(&v[L..])];
+    for (b, v) in vals.chunks_exact(R * L).enumerate() {
+        let v: [F32x4; R] = std::array::from_fn(|j| F32x4::load(&v[j * L..]));
         for (d, &k) in dst.iter_mut().zip(&sel) {
             let d = &mut d[b * L..b * L + L];
             F32x4::load(d).add(v[k]).store(d);
@@ -512,15 +536,15 @@ fn add_blocks<const N: usize>(rows: &mut [&mut [f32]; N], sel: [usize; N], vals:
     }
 }
 
-/// `rows[i][at + n − 1 − (4 b + l)] += vals[8 b + 4 sel[i] + l]` with `n`
-/// the entries of one row: the blocks of row `sel[i]` of a pair in
+/// `rows[i][at + n − 1 − (4 b + l)] += vals[4 (R b + sel[i]) + l]` with
+/// `n` the entries of one row: the blocks of row `sel[i]` of a group in
 /// reverse order, each reversed.
 #[inline(always)]
 fn add_blocks_rev<const N: usize>(rows: &mut [&mut [f32]; N], sel: [usize; N], vals: &[f32], at: usize) {
-    let n = vals.len() / 2;
+    let n = vals.len() / R;
     let mut dst = rows.each_mut().map(|r| &mut r[at..at + n]);
-    for (b, v) in vals.chunks_exact(2 * L).enumerate() {
-        let v = [F32x4::load(v).reverse(), F32x4::load(&v[L..]).reverse()];
+    for (b, v) in vals.chunks_exact(R * L).enumerate() {
+        let v: [F32x4; R] = std::array::from_fn(|j| F32x4::load(&v[j * L..]).reverse());
         let o = n - L - b * L;
         for (d, &k) in dst.iter_mut().zip(&sel) {
             let d = &mut d[o..o + L];
