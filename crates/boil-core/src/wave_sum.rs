@@ -526,11 +526,13 @@ fn row_chords<const N: usize>(
 #[inline(always)]
 fn add_blocks<const N: usize>(rows: &mut [&mut [f32]; N], sel: [usize; N], vals: &[f32], at: usize) {
     let n = vals.len() / R;
-    let mut dst = rows.each_mut().map(|r| &mut r[at..at + n]);
+    for r in rows.iter() {
+        assert!(r.len() >= at + n);
+    }
     for (b, v) in vals.chunks_exact(R * L).enumerate() {
         let v: [F32x4; R] = std::array::from_fn(|j| F32x4::load(&v[j * L..]));
-        for (d, &k) in dst.iter_mut().zip(&sel) {
-            let d = &mut d[b * L..b * L + L];
+        for (r, &k) in rows.iter_mut().zip(&sel) {
+            let d = &mut r[at + b * L..at + b * L + L];
             F32x4::load(d).add(v[k]).store(d);
         }
     }
@@ -542,12 +544,14 @@ fn add_blocks<const N: usize>(rows: &mut [&mut [f32]; N], sel: [usize; N], vals:
 #[inline(always)]
 fn add_blocks_rev<const N: usize>(rows: &mut [&mut [f32]; N], sel: [usize; N], vals: &[f32], at: usize) {
     let n = vals.len() / R;
-    let mut dst = rows.each_mut().map(|r| &mut r[at..at + n]);
+    for r in rows.iter() {
+        assert!(r.len() >= at + n);
+    }
     for (b, v) in vals.chunks_exact(R * L).enumerate() {
         let v: [F32x4; R] = std::array::from_fn(|j| F32x4::load(&v[j * L..]).reverse());
-        let o = n - L - b * L;
-        for (d, &k) in dst.iter_mut().zip(&sel) {
-            let d = &mut d[o..o + L];
+        let o = at + n - L - b * L;
+        for (r, &k) in rows.iter_mut().zip(&sel) {
+            let d = &mut r[o..o + L];
             F32x4::load(d).add(v[k]).store(d);
         }
     }
