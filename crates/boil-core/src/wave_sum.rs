@@ -1,6 +1,7 @@
 //! The fast ring-wave sum ([`WaveMethod::Annulus`]): each ring evaluated once
-//! per quarter into a table, added row by row to the ghost grid, which is
-//! then folded back onto the container.
+//! per quarter into a table, added row by row to the ghost grid right after
+//! (one ring at a time per task), which is then folded back onto the
+//! container.
 //!
 //! The ghost grid is the paper's "grid cells outside the container": for
 //! reflection order `n`, `(2 n + 1) × (2 n + 1)` copies of the surface grid,
@@ -59,25 +60,23 @@ const MARGIN: usize = L;
 /// summed and folded a chunk of rows at a time, which gives the same bits.
 const GHOST_BUDGET: usize = 1 << 22;
 
-/// Waves per task while the tables are built; each group of waves keeps
-/// its tables' rows and values in a [`Group`] of its own. Fixed, so that
-/// nothing depends on the thread count.
-const WAVES_PER_GROUP: usize = 16;
+/// Table headers worked out per task.
+const HEADERS_PER_TASK: usize = 256;
 
-/// The reusable tables and ghost grid of the fast wave sum: no allocation
-/// once they have grown to the largest set of rings seen.
+/// The reusable table headers, tables and ghost grid of the fast wave sum:
+/// no allocation once they have grown to the largest set of rings seen.
 #[derive(Clone, Debug, Default)]
 pub struct WaveSum {
     tables: Vec<Table>,
-    groups: Vec<Group>,
+    scratch: Vec<Scratch>,
     ghost: Vec<f32>,
 }
 
-/// The rows and values of the tables of [`WAVES_PER_GROUP`] consecutive
-/// waves, each table's from its `span0` and `base` on. Only ever grown:
-/// every entry in use is written before it is read.
+/// One task's table: the rows and values of the one wave it is adding,
+/// built just before (so they are still in cache when added). Only ever
+/// grown: every entry in use is written before it is read.
 #[derive(Clone, Debug, Default)]
-struct Group {
+struct Scratch {
     spans: Vec<Span>,
     values: Vec<f32>,
 }
@@ -109,11 +108,6 @@ struct Table {
     /// The ghost rows and columns the ring can reach, `lo..hi`.
     zs: (i64, i64),
     xs: (i64, i64),
-    /// Index of the span of its first group of rows in its
-    /// [`Group::spans`].
-    span0: usize,
-    /// Index of the table's first value in its [`Group::values`].
-    base: usize,
 }
 
 /// The part of the ghost grid that some ring reaches: columns `x0..x1` and
@@ -207,38 +201,14 @@ impl WaveSum {
     fn annulus_within(&mut self, w: &Waves, order: u32, grid: &Grid, budget: usize, out: &mut [f32]) {
         let (hx, hz) = (0.5 * grid.dx, 0.5 * grid.dz);
 
-        // Each table's header, rows and values, a group of waves per task.
+        // Every table's header; each task then builds the rows it adds,
+        // wave by wave, and adds them while they are in cache.
         self.tables.resize(w.len(), Table::default());
-        let groups = w.len().div_ceil(WAVES_PER_GROUP);
-        if self.groups.len() < groups {
-            self.groups.resize_with(groups, Group::default);
-        }
-        let group_tables = |c: usize, tables: &mut [Table], group: &mut [Group]| {
-            let g = &mut group[0];
-            let (mut n_spans, mut n_values) = (0, 0);
-            for (i, t) in tables.iter_mut().enumerate() {
-                let k = c * WAVES_PER_GROUP + i;
-                *t = table(w, k, order, grid);
-                (t.span0, t.base) = (n_spans, n_values);
-                n_spans += t.rows.div_ceil(R);
-                if g.spans.len() < n_spans {
-                    g.spans.resize(n_spans, Span::default());
-                }
-                let spans = &mut g.spans[t.span0..n_spans];
-                n_values += chords(t, hx, hz, spans);
-                if g.values.len() < n_values {
-                    g.values.resize(n_values, 0.0);
-                }
-                fill(&ring_of(w, k), t, spans, hx, hz, &mut g.values[t.base..n_values]);
+        par::for_chunks_mut(&mut self.tables, HEADERS_PER_TASK, |c, part| {
+            for (i, t) in part.iter_mut().enumerate() {
+                *t = table(w, c * HEADERS_PER_TASK + i, order, grid);
             }
-        };
-        par::for_chunk_pairs_mut(
-            &mut self.tables,
-            WAVES_PER_GROUP,
-            &mut self.groups[..groups],
-            1,
-            group_tables,
-        );
+        });
         // The ghost nodes any ring reaches.
         let (mut xs, mut zs) = ((i64::MAX, i64::MIN), (i64::MAX, i64::MIN));
         for t in self.tables.iter().filter(|t| t.rows > 0) {
@@ -254,7 +224,7 @@ impl WaveSum {
         // rows, go to the threads: bands split a ring's rows below and
         // above its centre, which are otherwise added together, and bands
         // of columns make every band go through every row of most rings.
-        let (tables, groups, ghost) = (&self.tables, &self.groups[..], &mut self.ghost);
+        let (tables, scratch, ghost) = (&self.tables[..], &mut self.scratch, &mut self.ghost);
         let width = (xs.1 - xs.0) as usize + 2 * MARGIN;
         let chunk = (budget / width).max(1) as i64;
         let mut z = zs.0;
@@ -272,11 +242,22 @@ impl WaveSum {
             let rows = box_rows.div_ceil(bands).max(1);
             let bands = box_rows.div_ceil(rows);
             let end = |k: usize| (k / bands) * len + ((k % bands + 1) * rows).min(box_rows) * width;
-            par::for_parts_mut(&mut ghost[..PARTS * len], PARTS * bands, end, |k, part| {
-                part.fill(0.0);
-                let z_lo = z + ((k % bands) * rows) as i64;
-                add_band(tables, groups, k / bands, &g, z_lo, part);
-            });
+            if scratch.len() < PARTS * bands {
+                scratch.resize_with(PARTS * bands, Scratch::default);
+            }
+            let (ghost_parts, scratch) = (&mut ghost[..PARTS * len], &mut scratch[..PARTS * bands]);
+            par::for_parts_mut2(
+                ghost_parts,
+                scratch,
+                PARTS * bands,
+                end,
+                |k| k + 1,
+                |k, part, scratch| {
+                    part.fill(0.0);
+                    let z_lo = z + ((k % bands) * rows) as i64;
+                    add_band(w, tables, &mut scratch[0], k / bands, (&g, z_lo), (hx, hz), part);
+                },
+            );
             // The parts' sums, in part order, into the first.
             let (first, rest) = ghost[..PARTS * len].split_at_mut(len);
             let sum_rows = box_rows.div_ceil(par::threads()).max(1) * width;
@@ -323,7 +304,7 @@ fn table(w: &Waves, k: usize, order: u32, grid: &Grid) -> Table {
     let xs = ((l0 - e_max + 1).max(0), (r0 + e_max).min(enx));
     let reaches = rows > 0 && e_max > 0 && zs.0 < zs.1 && xs.0 < xs.1;
     let rows = if reaches { rows as usize } else { 0 };
-    Table { q0x, q0z, nax, rows, ro2, ri2, r0, l0, b0, u0, zs, xs, span0: 0, base: 0 }
+    Table { q0x, q0z, nax, rows, ro2, ri2, r0, l0, b0, u0, zs, xs }
 }
 
 /// The padded outer and inner radii \[m\] of wave `k`'s annulus: every node
@@ -342,14 +323,15 @@ fn radii(w: &Waves, k: usize) -> (f32, f32) {
 /// whole blocks. (The ring's chord only shrinks towards the centre from
 /// one row to the next, so these are the ends of the union of the rows'
 /// chords.) Returns the number of values: `R` per entry.
-fn chords(t: &Table, hx: f32, hz: f32, spans: &mut [Span]) -> usize {
+fn chords(t: &Table, hx: f32, hz: f32, p0: usize, spans: &mut [Span]) -> usize {
     let (ro2, ri2, inv_hx) = (t.ro2, t.ri2, 1.0 / hx);
     let mut at = 0;
     let ddz2 = |a: usize| {
         let ddz = (t.q0z + 2 * a as i32) as f32 * hz;
         ddz * ddz
     };
-    for (p, span) in spans.iter_mut().enumerate() {
+    for (i, span) in spans.iter_mut().enumerate() {
+        let p = p0 + i;
         let (a0, a1) = (R * p, (R * p + R - 1).min(t.rows - 1));
         let (out2, in2) = (ro2 - ddz2(a0), ri2 - ddz2(a1));
         let e = if out2 > 0.0 { count_within(t.q0x, inv_hx, out2.sqrt()).min(t.nax) } else { 0 };
@@ -363,14 +345,14 @@ fn chords(t: &Table, hx: f32, hz: f32, spans: &mut [Span]) -> usize {
 /// Fills `values` with one wave's table: per group of rows, per block of
 /// its span, that block of each row in turn, the term of [`ring_add`] at
 /// every entry, +0.0 off the ring.
-fn fill(ring: &Ring, t: &Table, spans: &[Span], hx: f32, hz: f32, values: &mut [f32]) {
+fn fill(ring: &Ring, t: &Table, p0: usize, spans: &[Span], hx: f32, hz: f32, values: &mut [f32]) {
     let lanes = RingLanes::of(ring);
     let p = &lanes.p;
     let (hx4, one) = (F32x4::splat(hx), F32x4::splat(1.0));
     let step = I32x4::from_array(IOTA.map(|l| 2 * l));
-    for (group, span) in spans.iter().enumerate() {
+    for (i, span) in spans.iter().enumerate() {
         let ddz2: [F32x4; R] = std::array::from_fn(|j| {
-            let ddz = (t.q0z + 2 * (R * group + j) as i32) as f32 * hz;
+            let ddz = (t.q0z + 2 * (R * (p0 + i) + j) as i32) as f32 * hz;
             F32x4::splat(ddz * ddz)
         });
         let row = &mut values[span.at as usize..][..R * span.len()];
@@ -393,20 +375,27 @@ fn fill(ring: &Ring, t: &Table, spans: &[Span], hx: f32, hz: f32, values: &mut [
 
 /// Adds the tables of part `part` of the waves ([`PARTS`]) to ghost rows
 /// `z_lo..` of `band` (rows of `g.width` columns from ghost column
-/// `g.x0 − MARGIN`): per wave, per group of table rows, the ghost rows each
-/// row falls on (mirrored across the centre), the row's entries to the
-/// right of the centre and, mirrored, to its left (without the centre's
-/// own column twice). So every ghost node sums the part's terms in wave
-/// order.
-fn add_band(tables: &[Table], groups: &[Group], part: usize, g: &GhostBox, z_lo: i64, band: &mut [f32]) {
+/// `g.x0 − MARGIN`), `h` being the half node spacings \[m\]: per wave, the
+/// groups of its table's rows that fall on the band, built in `scratch`,
+/// then per group the ghost rows each row falls on (mirrored across the
+/// centre), the row's entries to the right of the centre and, mirrored, to
+/// its left (without the centre's own column twice). So every ghost node
+/// sums the part's terms in wave order.
+fn add_band(
+    w: &Waves,
+    tables: &[Table],
+    scratch: &mut Scratch,
+    part: usize,
+    (g, z_lo): (&GhostBox, i64),
+    (hx, hz): (f32, f32),
+    band: &mut [f32],
+) {
     let width = g.width;
     let z_hi = z_lo + (band.len() / width) as i64;
     for (k, t) in tables.iter().enumerate().skip(part).step_by(PARTS) {
         if t.rows == 0 || t.zs.1 <= z_lo || t.zs.0 >= z_hi {
             continue;
         }
-        let group = &groups[k / WAVES_PER_GROUP];
-        let (spans, values) = (&group.spans[t.span0..][..t.rows.div_ceil(R)], &group.values[t.base..]);
         let rows = t.rows as i64;
         // Table rows on ghost rows below the centre (b0 − a) and above it
         // (u0 + a, from a = 1 when the centre's row is a = 0 below).
@@ -421,8 +410,22 @@ fn add_band(tables: &[Table], groups: &[Group], part: usize, g: &GhostBox, z_lo:
         let row = |r: i64| ((r - z_lo) as usize) * width;
         let has = |range: (i64, i64), a: i64| range.0 <= a && a < range.1;
         let r64 = R as i64;
-        for p in lo / r64..(hi + r64 - 1) / r64 {
-            let span = spans[p as usize];
+        // The table's groups of rows that fall on the band, built here.
+        let (p0, p1) = (lo / r64, (hi + r64 - 1) / r64);
+        let n = (p1 - p0) as usize;
+        if scratch.spans.len() < n {
+            scratch.spans.resize(n, Span::default());
+        }
+        let spans = &mut scratch.spans[..n];
+        let n_values = chords(t, hx, hz, p0 as usize, spans);
+        if scratch.values.len() < n_values {
+            scratch.values.resize(n_values, 0.0);
+        }
+        let values = &mut scratch.values[..n_values];
+        fill(&ring_of(w, k), t, p0 as usize, spans, hx, hz, values);
+        let (spans, values) = (&*spans, &*values);
+        for p in p0..p1 {
+            let span = spans[(p - p0) as usize];
             let a0 = r64 * p;
             if has(below, a0 + r64 - 1) && has(above, a0) && has(below, a0) && has(above, a0 + r64 - 1) {
                 // Every row of the group below and above the centre:
