@@ -485,15 +485,21 @@ mod tests {
         }
     }
 
+    /// `n` points drawn uniformly in the box `[0, extent]` (each axis its
+    /// own column).
+    fn cloud(rng: &mut Pcg32, n: usize, extent: [f32; 3]) -> [Vec<f32>; 3] {
+        let mut axes = [Vec::new(), Vec::new(), Vec::new()];
+        for (axis, e) in axes.iter_mut().zip(extent) {
+            *axis = (0..n).map(|_| rng.range_f32(0.0, e)).collect();
+        }
+        axes
+    }
+
     #[test]
     fn every_near_point_is_visited_once() {
         let mut rng = Pcg32::new(9, 0);
         let n = 500;
-        let (x, y, z): (Vec<f32>, Vec<f32>, Vec<f32>) = (
-            (0..n).map(|_| rng.range_f32(0.0, 0.1)).collect(),
-            (0..n).map(|_| rng.range_f32(0.0, 0.1)).collect(),
-            (0..n).map(|_| rng.range_f32(0.0, 0.1)).collect(),
-        );
+        let [x, y, z] = cloud(&mut rng, n, [0.1, 0.1, 0.1]);
         let r = vec![0.0; n];
         let mut h = SpatialHash::default();
         h.build(&x, &y, &z, &r, [0.1, 0.1, 0.1], 0.01);
@@ -527,11 +533,7 @@ mod tests {
     fn the_runs_in_a_box_hold_every_point_inside_it_once() {
         let mut rng = Pcg32::new(5, 1);
         let n = 800;
-        let (x, y, z): (Vec<f32>, Vec<f32>, Vec<f32>) = (
-            (0..n).map(|_| rng.range_f32(0.0, 0.1)).collect(),
-            (0..n).map(|_| rng.range_f32(0.0, 0.05)).collect(),
-            (0..n).map(|_| rng.range_f32(0.0, 0.1)).collect(),
-        );
+        let [x, y, z] = cloud(&mut rng, n, [0.1, 0.05, 0.1]);
         let mut h = SpatialHash::default();
         h.build(&x, &y, &z, &vec![0.0; n], [0.1, 0.05, 0.1], 0.01);
         // Boxes inside, across the borders, and wholly outside the points.

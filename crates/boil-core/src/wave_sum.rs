@@ -222,7 +222,7 @@ impl WaveSum {
         // part of the waves summed on a box of its own, the parts added,
         // then folded onto the container. Parts of the waves, not bands of
         // rows, go to the threads: bands split a ring's rows below and
-        // above its centre, which are otherwise added together, and bands
+        // above its centre, which are otherwise built and added together, and bands
         // of columns make every band go through every row of most rings.
         let (tables, scratch, ghost) = (&self.tables[..], &mut self.scratch, &mut self.ghost);
         let width = (xs.1 - xs.0) as usize + 2 * MARGIN;
@@ -316,8 +316,8 @@ fn radii(w: &Waves, k: usize) -> (f32, f32) {
     (r + wd + pad, r - wd - pad)
 }
 
-/// Fills `spans`, the groups of [`R`] rows of wave `k`'s table: for rows
-/// `R p` to `R p + R − 1` (`|kz| = q0z + 2 a`), the entries from the last
+/// Fills `spans` with groups `p0..` of [`R`] rows of the table `t`: for
+/// group `p`, rows `R p` to `R p + R − 1` (`|kz| = q0z + 2 a`), the entries from the last
 /// one surely inside the hole of the last row to the last one that may be
 /// inside the outer radius in the first, at most `nax`, rounded up to
 /// whole blocks. (The ring's chord only shrinks towards the centre from
@@ -342,9 +342,10 @@ fn chords(t: &Table, hx: f32, hz: f32, p0: usize, spans: &mut [Span]) -> usize {
     at
 }
 
-/// Fills `values` with one wave's table: per group of rows, per block of
-/// its span, that block of each row in turn, the term of [`ring_add`] at
-/// every entry, +0.0 off the ring.
+/// Fills `values` with groups `p0..` of the table `t` of `ring`, laid out
+/// by [`chords`]: per group of rows, per block of its span, that block of
+/// each row in turn, the term of [`ring_add`] at every entry, +0.0 off the
+/// ring.
 fn fill(ring: &Ring, t: &Table, p0: usize, spans: &[Span], hx: f32, hz: f32, values: &mut [f32]) {
     let lanes = RingLanes::of(ring);
     let p = &lanes.p;
