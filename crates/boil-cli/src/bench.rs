@@ -264,10 +264,16 @@ impl Pebbles {
     /// Drops this step's pebbles, then steps.
     fn step(&mut self, sim: &mut Simulation) {
         self.owed += self.per_s * sim.scene().time.dt as f64;
-        let (w, l) = (sim.scene().container.width, sim.scene().container.length);
+        let outline = sim.scene().outline();
         while self.owed >= 1.0 {
             self.owed -= 1.0;
-            let (x, z) = (self.next() * w, self.next() * l);
+            // Uniform over the water: points outside a round pot's wall are drawn again.
+            let (x, z) = loop {
+                let (x, z) = (self.next() * outline.width, self.next() * outline.length);
+                if outline.contains(x, z) {
+                    break (x, z);
+                }
+            };
             sim.drop_pebble(x, z, Self::SIZE);
         }
         sim.step();

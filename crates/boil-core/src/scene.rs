@@ -18,16 +18,18 @@ mod choice;
 mod docs;
 mod estimate;
 mod heat_source;
+mod outline;
 mod param;
 mod rules;
 mod schema;
 mod sections;
 mod show;
 
-pub use choice::{Material, Model};
+pub use choice::{Material, Model, PotShape};
 pub use docs::{markdown, text as text_listing};
 pub use estimate::{format_bytes, wave_grid_size, Estimate, Part, MEMORY_LIMIT, TOO_LARGE};
 pub use heat_source::{HeatSource, Shape, HEAT_SOURCE_PARAMS, MAX_HEAT_SOURCES, SHAPES};
+pub use outline::Outline;
 pub use param::{decimal_f64, format_integer, format_number, Kind, ParamSpec, ParamValue, Section, Slider};
 pub use rules::{Rule, MAX_GRID_CELLS, RULES};
 pub use schema::{schema, Schema, SCHEMA_VERSION};
@@ -77,6 +79,8 @@ pub struct Scene {
     pub model: Model,
     /// The pot floor's material (calibrated model; see [`TEXT_KEYS`]).
     pub material: Material,
+    /// The pot's shape (see [`TEXT_KEYS`]).
+    pub shape: PotShape,
     /// The water (calibrated model).
     pub water: Water,
     /// The pot's floor and walls (calibrated model).
@@ -119,6 +123,12 @@ pub const TEXT_KEYS: &[TextKey] = &[
         default: "steel",
         help: "The pot floor's material, which sets its boiling curve (calibrated model): \"steel\", \"polished_steel\", \"aluminium\", \"copper\" or \"enamel\".",
     },
+    TextKey {
+        key: "shape",
+        label: "pot shape",
+        default: "round",
+        help: "The pot's shape: \"round\" (a cylinder of diameter container.width, with container.length the same; calibrated model) or \"box\" (container.width × container.length).",
+    },
 ];
 
 impl Default for Scene {
@@ -137,6 +147,7 @@ impl Default for Scene {
             surface: Surface::default(),
             model: Model::default(),
             material: Material::default(),
+            shape: PotShape::default(),
             water: Water::default(),
             pot: Pot::default(),
             liquid: Liquid::default(),
@@ -205,6 +216,7 @@ impl Scene {
             "description" => Some(&self.description),
             "model" => Some(self.model.name()),
             "material" => Some(self.material.name()),
+            "shape" => Some(self.shape.name()),
             _ => None,
         }
     }
@@ -246,6 +258,11 @@ impl Scene {
         } else {
             Err(SceneError { problems })
         }
+    }
+
+    /// The pot's outline in plan.
+    pub fn outline(&self) -> Outline {
+        Outline::of(self)
     }
 
     /// Heating rate \[°C/s\] of each heat source: power / (area × C_a).

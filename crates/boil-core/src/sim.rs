@@ -312,8 +312,7 @@ impl Simulation {
     /// size, `bubbles.c2` ∛size. Returns false (and launches nothing)
     /// outside the container, for size 0, or when the wave cap is reached.
     pub fn drop_pebble(&mut self, x: f32, z: f32, size: u32) -> bool {
-        let c = &self.scene.container;
-        if !(x >= 0.0 && x <= c.width && z >= 0.0 && z <= c.length) || size == 0 {
+        if !self.scene.outline().contains(x, z) || size == 0 {
             return false;
         }
         if let Some(cal) = self.calibrated.as_deref_mut() {
@@ -331,13 +330,9 @@ impl Simulation {
     /// and benchmarks). Its vapour counts as injected. Returns false outside
     /// the water, for size 0, or at the bubble cap.
     pub fn add_bubble(&mut self, p: [f32; 3], size: u32) -> bool {
-        let c = &self.scene.container;
-        let inside = p[0] >= 0.0
-            && p[0] <= c.width
+        let inside = self.scene.outline().contains(p[0], p[2])
             && p[1] >= 0.0
-            && p[1] < c.water_depth
-            && p[2] >= 0.0
-            && p[2] <= c.length;
+            && p[1] < self.scene.container.water_depth;
         if !inside || size == 0 || self.bubbles.len() >= self.scene.bubbles.cap as usize {
             return false;
         }
@@ -652,7 +647,9 @@ mod tests {
     #[test]
     fn a_state_gone_non_finite_stops_try_step_naming_the_part_and_keys() {
         for model in [Model::Paper, Model::Calibrated] {
-            let mut sim = Simulation::new(Scene { model, ..Scene::default() }).unwrap();
+            let mut sim =
+                Simulation::new(Scene { model, shape: crate::scene::PotShape::Box, ..Scene::default() })
+                    .unwrap();
             sim.try_step().unwrap();
             // The paper's floor keeps its temperatures from step to step;
             // the calibrated floor is solved afresh from the water above it.
@@ -671,7 +668,9 @@ mod tests {
             assert_eq!((e.part, e.step), (part, 2), "{model:?}");
             assert!(e.to_string().contains(part.what()), "{e}");
 
-            let mut sim = Simulation::new(Scene { model, ..Scene::default() }).unwrap();
+            let mut sim =
+                Simulation::new(Scene { model, shape: crate::scene::PotShape::Box, ..Scene::default() })
+                    .unwrap();
             assert!(sim.add_bubble([0.12, 0.03, 0.12], 8));
             sim.try_step().unwrap();
             let i = sim.bubbles.len() - 1;
@@ -707,7 +706,7 @@ mod tests {
         // the wave of the pop is on that step's surface only if the waves
         // are summed after the pop (and the spline after both). No heat:
         // nothing else happens.
-        let mut scene = Scene { model: Model::Paper, ..Scene::default() };
+        let mut scene = Scene { model: Model::Paper, shape: crate::scene::PotShape::Box, ..Scene::default() };
         scene.heat_sources.clear();
         scene.floor.t_initial = 20.0;
         let mut sim = Simulation::new(scene).unwrap();

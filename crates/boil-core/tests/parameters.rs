@@ -91,7 +91,7 @@ fn scene_show_reads_back_as_the_same_scene() {
     s.name = "quote \" and \\ back".into();
     round_trip(&s);
     s.heat_sources = vec![
-        HeatSource::Rect { min: [0.01, 0.02], max: [0.2, 0.1], power: 333.3 },
+        HeatSource::Rect { min: [0.05, 0.06], max: [0.2, 0.1], power: 333.3 },
         HeatSource::Disk { center: [0.05, 0.2], radius: 0.03, power: 1e3 },
     ];
     s.time.dt = 1.0 / 48.0;

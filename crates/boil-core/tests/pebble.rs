@@ -6,7 +6,7 @@ use boil_core::scene::Model;
 use boil_core::{Scene, Simulation};
 
 fn paper() -> Scene {
-    Scene { model: Model::Paper, ..Scene::default() }
+    Scene { model: Model::Paper, shape: boil_core::scene::PotShape::Box, ..Scene::default() }
 }
 
 #[test]
@@ -50,8 +50,9 @@ fn a_calibrated_pebble_rings_the_surface_with_no_wave_particle() {
     sim.step();
     let (lo, hi) = sim.stats().surface;
     // The cavity of a 6.7 mm sphere: a dip of about 4 mm; the water it
-    // displaced lifts the rest of the pot by its volume over the area, 22 µm.
-    let lift = 4.0 / 3.0 * std::f32::consts::PI * 6.694e-3f32.powi(3) / (0.24 * 0.24);
+    // displaced lifts the rest of the round pot by its volume over the area
+    // inside the wall, 28 µm.
+    let lift = 4.0 / 3.0 * std::f32::consts::PI * 6.694e-3f32.powi(3) / (std::f32::consts::PI * 0.12 * 0.12);
     assert!(lo < -2e-3 && (hi - lift).abs() < 0.1 * lift, "the fresh cavity, got {lo}..{hi}");
     for _ in 0..10 {
         sim.step();

@@ -68,10 +68,27 @@ fn wrong_types_and_negative_integers_are_refused() {
 
 #[test]
 fn heat_sources_must_lie_in_the_container() {
-    let e = err("[[heat_sources]]\nshape = \"disk\"\ncenter = [5.0, 0.1]\nradius = 0.05\npower = 100\n");
+    let e = err("shape = \"box\"\n[[heat_sources]]\nshape = \"disk\"\ncenter = [5.0, 0.1]\nradius = 0.05\npower = 100\n");
     assert!(e.contains("heat_sources[0].center[0]"), "{e}");
+    // In a round pot: within its radius of the axis, even inside the square around it.
+    let e = err("[[heat_sources]]\nshape = \"disk\"\ncenter = [0.01, 0.01]\nradius = 0.005\npower = 100\n");
+    assert!(e.contains("heat_sources[0].center") && e.contains("round pot"), "{e}");
     let e = err("[[heat_sources]]\nshape = \"rect\"\nmin = [0.2, 0.1]\nmax = [0.1, 0.2]\npower = 100\n");
     assert!(e.contains("heat_sources[0].max"), "{e}");
+}
+
+#[test]
+fn a_round_pot_is_round_and_runs_the_calibrated_model() {
+    let e = err("shape = \"round\"\n[container]\nwidth = 0.3\nlength = 0.2\n");
+    assert!(
+        e.contains("container.length must equal container.width") && e.contains("shape = \"box\""),
+        "{e}"
+    );
+    let e = err("model = \"paper\"\nshape = \"round\"\n");
+    assert!(e.contains("needs model = \"calibrated\""), "{e}");
+    let e = err("shape = \"oval\"\n");
+    assert!(e.contains("shape") && e.contains("round") && e.contains("box"), "{e}");
+    assert!(Scene::from_toml_str("shape = \"box\"\n[container]\nwidth = 0.3\nlength = 0.2\n").is_ok());
 }
 
 #[test]

@@ -83,8 +83,7 @@ pub fn rows(cold: &Cold, d: &Durations, books: &mut Books) -> Result<Vec<Row>> {
     let cal = sim.calibrated().ok_or_else(no_state)?;
     let (t_sat, lapse) = (cal.t_sat(), cal.time_lapse());
     let target = t_sat - BOIL_MARGIN;
-    let c = &scene.container;
-    let volume = c.width as f64 * c.length as f64 * c.water_depth as f64;
+    let volume = scene.outline().area() * scene.container.water_depth as f64;
     let t0 = cal.liquid.mean();
     let mass = rho_l(t0) * volume;
     let heat = mass * integral_c_p(t0, target);

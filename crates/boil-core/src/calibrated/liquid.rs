@@ -5,9 +5,15 @@
 //!
 //! Layout: cell `(ix, iy, iz)` at `(iy * nz + iz) * nx + ix` (x fastest,
 //! then z, then y up), centred at `((ix + ½) dx, (iy + ½) dy, (iz + ½) dz)`
-//! in container coordinates \[m\]. Every cell has the same heat capacity
-//! C = ρ_l c_p V_cell / time_lapse \[J/K\] (c_p taken at saturation, so the
-//! books E = C Σ T are exact sums; c_p varies by 1 % over 20–100 °C).
+//! in container coordinates \[m\]. The grid covers the container's
+//! rectangle; in a round pot only the columns whose centre lies inside the
+//! wall hold water ("wet"): the others take no heat, move none and count in
+//! no sum, and a point over a dry column is taken to the nearest wet one.
+//! Every wet cell has the same heat capacity C = ρ_l c_p V / (N_wet
+//! time_lapse) \[J/K\] with V the pot's water volume (V_cell N_wet in a box),
+//! c_p taken at saturation, so the books E = C Σ T are exact sums (c_p varies
+//! by 1 % over 20–100 °C). The surface and wall losses are scaled so that
+//! the staircase of wet columns loses through the pot's real areas.
 //!
 //! Transport is conservative: each face moves the same joules out of one
 //! cell and into the other, so advection and mixing change the total only
@@ -19,6 +25,7 @@
 //! to zero exactly (up to rounding), whatever the resolution.
 
 use crate::physics::circulation::Circulation;
+use crate::scene::Outline;
 
 /// Largest fraction of a cell's content one transport substep may move out
 /// of it (upwind advection is stable up to 1, diffusion up to ½).
@@ -40,6 +47,14 @@ pub struct LiquidGrid {
     pub t: Vec<f64>,
     /// Heat capacity of one cell \[J/K\] (already divided by the time lapse).
     heat_capacity: f64,
+    /// Whether column `iz * nx + ix` holds water.
+    wet: Vec<bool>,
+    /// For each column, the nearest wet column (itself when wet).
+    nearest_wet: Vec<u32>,
+    /// The pot's surface area over the wet columns' tops (1 in a box).
+    top_scale: f64,
+    /// The pot's wall area over the wet cells' faces on the wall (1 in a box).
+    wall_scale: f64,
     /// Volume flux through each x-face at unit plume speed \[m³/s\], (nx + 1)
     /// faces per row: face `ix` of cell row `(iy, iz)` at `(iy * nz + iz) * (nx + 1) + ix`.
     flux_x: Vec<f64>,
@@ -64,23 +79,62 @@ pub struct Losses {
 }
 
 impl LiquidGrid {
-    /// A grid of `n` cells over a box of `size` = (width, depth, length) \[m\]
-    /// at uniform temperature `t0` \[°C\], each cell of heat capacity
-    /// `volumetric_heat_capacity` × V_cell \[J/K\], carried by `circulation`.
+    /// A grid of `n` cells over the rectangle of `outline` and water
+    /// `depth` \[m\] at uniform temperature `t0` \[°C\], with
+    /// `volumetric_heat_capacity` \[J/(m³ K)\] (see the module doc), carried
+    /// by `circulation`.
     pub fn new(
         n: [usize; 3],
-        size: [f64; 3],
+        outline: &Outline,
+        depth: f64,
         t0: f64,
         volumetric_heat_capacity: f64,
         circulation: &Circulation,
     ) -> Self {
+        let size = [outline.width as f64, depth, outline.length as f64];
         let d = [size[0] / n[0] as f64, size[1] / n[1] as f64, size[2] / n[2] as f64];
         let cells = n[0] * n[1] * n[2];
+        let (nx, nz) = (n[0], n[2]);
+        let mut wet = outline.cells_inside(nx, nz);
+        if !wet.iter().any(|&w| w) {
+            // A grid too coarse to put a column centre inside: the middle one holds the water.
+            wet[(nz / 2) * nx + nx / 2] = true;
+        }
+        let nearest_wet = nearest(&wet, nx, nz);
+        let n_wet = wet.iter().filter(|&&w| w).count();
+        let (volume_scale, top_scale, wall_scale) = if outline.is_round() {
+            let tops = n_wet as f64 * d[0] * d[2];
+            let mut faces = 0.0;
+            for iz in 0..nz {
+                for ix in 0..nx {
+                    if wet[iz * nx + ix] {
+                        let dry = |jx: isize, jz: isize| {
+                            jx < 0
+                                || jz < 0
+                                || jx >= nx as isize
+                                || jz >= nz as isize
+                                || !wet[jz as usize * nx + jx as usize]
+                        };
+                        let (x, z) = (ix as isize, iz as isize);
+                        faces += (dry(x - 1, z) as u32 + dry(x + 1, z) as u32) as f64 * d[2]
+                            + (dry(x, z - 1) as u32 + dry(x, z + 1) as u32) as f64 * d[0];
+                    }
+                }
+            }
+            // The wet cells' volume is tops × depth, so one ratio scales both.
+            (outline.area() / tops, outline.area() / tops, outline.perimeter() / faces)
+        } else {
+            (1.0, 1.0, 1.0)
+        };
         let mut grid = LiquidGrid {
             n,
             d,
             t: vec![t0; cells],
-            heat_capacity: volumetric_heat_capacity * d[0] * d[1] * d[2],
+            heat_capacity: volumetric_heat_capacity * d[0] * d[1] * d[2] * volume_scale,
+            wet,
+            nearest_wet,
+            top_scale,
+            wall_scale,
             flux_x: Vec::new(),
             flux_z: Vec::new(),
             flux_y: Vec::new(),
@@ -108,16 +162,22 @@ impl LiquidGrid {
         };
         // Φ_x at the centre of every x-face of a layer, Φ_z of every z-face;
         // walls carry none.
+        // Faces between a wet and a dry column are wall too.
+        let wet = |ix: usize, iz: usize| self.wet[iz * nx + ix];
         let mut phi_x = vec![0.0; nz * (nx + 1)];
         for iz in 0..nz {
             for ix in 1..nx {
-                phi_x[iz * (nx + 1) + ix] = phi(ix as f64 * dx, (iz as f64 + 0.5) * dz)[0];
+                if wet(ix - 1, iz) && wet(ix, iz) {
+                    phi_x[iz * (nx + 1) + ix] = phi(ix as f64 * dx, (iz as f64 + 0.5) * dz)[0];
+                }
             }
         }
         let mut phi_z = vec![0.0; (nz + 1) * nx];
         for iz in 1..nz {
             for ix in 0..nx {
-                phi_z[iz * nx + ix] = phi((ix as f64 + 0.5) * dx, iz as f64 * dz)[1];
+                if wet(ix, iz - 1) && wet(ix, iz) {
+                    phi_z[iz * nx + ix] = phi((ix as f64 + 0.5) * dx, iz as f64 * dz)[1];
+                }
             }
         }
         self.flux_x = vec![0.0; ny * nz * (nx + 1)];
@@ -176,8 +236,19 @@ impl LiquidGrid {
         self.heat_capacity = c;
     }
 
-    /// The cell holding (x, y, z) \[m\]; points outside are taken to the
-    /// nearest cell.
+    /// Whether cell `c` holds water (its column is inside the pot's wall).
+    #[inline]
+    pub fn is_wet(&self, c: usize) -> bool {
+        self.wet[c % (self.n[0] * self.n[2])]
+    }
+
+    /// The wet cells' temperatures \[°C\], in layout order.
+    pub fn wet_temperatures(&self) -> impl Iterator<Item = f64> + '_ {
+        self.t.iter().enumerate().filter(|&(c, _)| self.is_wet(c)).map(|(_, &t)| t)
+    }
+
+    /// The cell holding (x, y, z) \[m\]; points outside the grid are taken
+    /// to the nearest cell, points over a dry column to the nearest wet one.
     #[inline]
     pub fn cell_at(&self, x: f32, y: f32, z: f32) -> usize {
         let [nx, ny, nz] = self.n;
@@ -186,7 +257,7 @@ impl LiquidGrid {
             k.clamp(0, n as isize - 1) as usize
         };
         let (ix, iy, iz) = (idx(x, self.d[0], nx), idx(y, self.d[1], ny), idx(z, self.d[2], nz));
-        (iy * nz + iz) * nx + ix
+        iy * nz * nx + self.nearest_wet[iz * nx + ix] as usize
     }
 
     /// Height of cell `c`'s centre \[m\].
@@ -203,17 +274,18 @@ impl LiquidGrid {
 
     /// Thermal energy C Σ T \[J\] (relative to 0 °C).
     pub fn energy(&self) -> f64 {
-        self.heat_capacity * self.t.iter().sum::<f64>()
+        self.heat_capacity * self.wet_temperatures().sum::<f64>()
     }
 
-    /// Mean temperature \[°C\].
+    /// Mean temperature of the water \[°C\].
     pub fn mean(&self) -> f64 {
-        self.t.iter().sum::<f64>() / self.t.len() as f64
+        let (sum, n) = self.wet_temperatures().fold((0.0, 0usize), |(s, n), t| (s + t, n + 1));
+        sum / n as f64
     }
 
-    /// Lowest and highest cell temperature \[°C\].
+    /// Lowest and highest wet cell temperature \[°C\].
     pub fn min_max(&self) -> (f64, f64) {
-        self.t.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &t| (lo.min(t), hi.max(t)))
+        self.wet_temperatures().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), t| (lo.min(t), hi.max(t)))
     }
 
     /// Adds `joules` (negative: removes) to cell `cell`.
@@ -310,7 +382,12 @@ impl LiquidGrid {
             let (old, t) = (&self.old, &mut self.t);
             // One exchange between cells a and b through a face of volume
             // flux f (a → b when positive) and mixing coefficient m.
+            let wet = &self.wet;
+            let columns = nx * nz;
             let mut exchange = |a: usize, b: usize, f: f64, m: f64| {
+                if !(wet[a % columns] && wet[b % columns]) {
+                    return;
+                }
                 let upwind = if f > 0.0 { old[a] } else { old[b] };
                 let moved = f * scale * upwind + m * (old[a] - old[b]);
                 t[a] -= moved;
@@ -352,8 +429,11 @@ impl LiquidGrid {
         let top = ny - 1;
         for iz in 0..nz {
             for ix in 0..nx {
+                if !self.wet[iz * nx + ix] {
+                    continue;
+                }
                 let c = (top * nz + iz) * nx + ix;
-                let q = surface_flux(self.t[c]) * dx * dz * dt;
+                let q = surface_flux(self.t[c]) * dx * dz * self.top_scale * dt;
                 self.t[c] -= q / self.heat_capacity;
                 losses.surface += q;
             }
@@ -362,14 +442,21 @@ impl LiquidGrid {
             for iy in 0..ny {
                 for iz in 0..nz {
                     for ix in 0..nx {
-                        // Faces of this cell on a wall: x walls have area dy dz, z walls dy dx.
-                        let faces_x = (ix == 0) as usize + (ix + 1 == nx) as usize;
-                        let faces_z = (iz == 0) as usize + (iz + 1 == nz) as usize;
+                        // Faces of this wet cell on a wall (the box's, or a dry
+                        // column's): x walls have area dy dz, z walls dy dx.
+                        let wet = |jx: usize, jz: usize| self.wet[jz * nx + jx];
+                        if !wet(ix, iz) {
+                            continue;
+                        }
+                        let faces_x = (ix == 0 || !wet(ix - 1, iz)) as usize
+                            + (ix + 1 == nx || !wet(ix + 1, iz)) as usize;
+                        let faces_z = (iz == 0 || !wet(ix, iz - 1)) as usize
+                            + (iz + 1 == nz || !wet(ix, iz + 1)) as usize;
                         if faces_x + faces_z == 0 {
                             continue;
                         }
                         let c = (iy * nz + iz) * nx + ix;
-                        let area = faces_x as f64 * dy * dz + faces_z as f64 * dy * dx;
+                        let area = (faces_x as f64 * dy * dz + faces_z as f64 * dy * dx) * self.wall_scale;
                         let q = wall_u * (self.t[c] - t_room) * area * dt;
                         self.t[c] -= q / self.heat_capacity;
                         losses.walls += q;
@@ -381,13 +468,66 @@ impl LiquidGrid {
     }
 }
 
+/// For each column of an `nx × nz` mask, the nearest wet column (by centre
+/// distance, the lowest index among equals; itself when wet).
+fn nearest(wet: &[bool], nx: usize, nz: usize) -> Vec<u32> {
+    let wet_cols: Vec<usize> = (0..wet.len()).filter(|&c| wet[c]).collect();
+    (0..nx * nz)
+        .map(|c| {
+            if wet[c] {
+                return c as u32;
+            }
+            let (ix, iz) = ((c % nx) as isize, (c / nx) as isize);
+            let d2 = |w: usize| {
+                let (jx, jz) = ((w % nx) as isize, (w / nx) as isize);
+                (jx - ix).pow(2) + (jz - iz).pow(2)
+            };
+            wet_cols.iter().copied().min_by_key(|&w| (d2(w), w)).unwrap_or(c) as u32
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::PotShape;
 
     fn pot(n: [usize; 3]) -> LiquidGrid {
         let circ = Circulation::rect([0.0, 0.0], [0.24, 0.24], 0.10, [0.06, 0.06]).unwrap();
-        LiquidGrid::new(n, [0.24, 0.10, 0.24], 90.0, 958.0 * 4216.0, &circ)
+        let outline = Outline { shape: PotShape::Box, width: 0.24, length: 0.24 };
+        LiquidGrid::new(n, &outline, 0.10, 90.0, 958.0 * 4216.0, &circ)
+    }
+
+    fn round_pot(n: [usize; 3]) -> LiquidGrid {
+        let circ = Circulation::round([0.12, 0.12], 0.12, 0.10, 0.06).unwrap();
+        let outline = Outline { shape: PotShape::Round, width: 0.24, length: 0.24 };
+        LiquidGrid::new(n, &outline, 0.10, 90.0, 958.0 * 4216.0, &circ)
+    }
+
+    #[test]
+    fn a_round_pot_holds_its_own_volume_and_moves_heat_only_between_wet_cells() {
+        let mut g = round_pot([12, 5, 12]);
+        let volume = core::f64::consts::PI * 0.12 * 0.12 * 0.10;
+        let wet = (0..g.len()).filter(|&c| g.is_wet(c)).count() as f64;
+        assert!((g.heat_capacity() * wet / (958.0 * 4216.0 * volume) - 1.0).abs() < 1e-6);
+        assert!(!g.is_wet(0) && g.is_wet(g.bottom_cell(0.12, 0.12)));
+        // A point over a dry corner lands in a wet cell.
+        assert!(g.is_wet(g.cell_at(0.001, 0.05, 0.001)));
+        let c = g.bottom_cell(0.12, 0.12);
+        g.add_heat(c, 500.0);
+        let e0 = g.energy();
+        for _ in 0..600 {
+            g.transport(1.0 / 60.0, 0.3, 1e-4);
+        }
+        assert!((g.energy() - e0).abs() <= 1e-11 * e0);
+        assert_eq!(g.t[0], 90.0, "a dry corner takes no heat");
+        // Losses through the pot's own areas: π R² on top and 2π R h of wall.
+        let mut g = round_pot([12, 5, 12]);
+        let l = g.lose_heat(0.5, 20.0, 10.0, |t| 50.0 * (t - 20.0));
+        let top = core::f64::consts::PI * 0.0144;
+        assert!((l.surface / (50.0 * 70.0 * top * 0.5) - 1.0).abs() < 1e-6, "{l:?}");
+        let wall = 2.0 * core::f64::consts::PI * 0.12 * 0.10;
+        assert!((l.walls / (10.0 * 70.0 * wall * 0.5) - 1.0).abs() < 1e-3, "{l:?}");
     }
 
     #[test]
@@ -446,7 +586,7 @@ mod tests {
         let e0 = g.energy();
         let l = g.lose_heat(0.5, 20.0, 10.0, |t| 50.0 * (t - 20.0));
         // Surface: 50 W/(m² K) × 70 K × 0.0576 m² × 0.5 s; walls: 10 × 70 × 0.096 × 0.5.
-        assert!((l.surface - 50.0 * 70.0 * 0.0576 * 0.5).abs() < 1e-6, "{l:?}");
+        assert!((l.surface / (50.0 * 70.0 * 0.0576 * 0.5) - 1.0).abs() < 1e-6, "{l:?}");
         // (The top cells lose their surface heat first, so the walls see them
         // a little cooler.)
         assert!((l.walls / (10.0 * 70.0 * 0.096 * 0.5) - 1.0).abs() < 1e-3, "{l:?}");

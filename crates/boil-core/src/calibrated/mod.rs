@@ -173,14 +173,24 @@ impl Calibrated {
         let floor_heat = PotFloor::new(floor, scene.floor.areal_heat_capacity as f64, curve);
         let heated = floor_heat.flux.iter().filter(|&&q| q > 0.0).count() as f64 * floor_heat.cell_area;
         let heated_radius = libm::sqrt(heated / PI).max(floor_heat.cell_area.sqrt());
-        let size = [c.width as f64, depth, c.length as f64];
-        let circulation =
-            Circulation::rect([0.0, 0.0], [size[0], size[2]], depth, [heated_radius, heated_radius])
-                .map_err(|e| SceneError { problems: vec![format!("container: {e}")] })?;
+        let outline = scene.outline();
+        let circulation = if outline.is_round() {
+            let [cx, cz] = outline.centre();
+            Circulation::round([cx as f64, cz as f64], outline.radius() as f64, depth, heated_radius)
+        } else {
+            Circulation::rect(
+                [0.0, 0.0],
+                [c.width as f64, c.length as f64],
+                depth,
+                [heated_radius, heated_radius],
+            )
+        }
+        .map_err(|e| SceneError { problems: vec![format!("container: {e}")] })?;
         let time_lapse = w.time_lapse as f64;
         let liquid = LiquidGrid::new(
             [lq.nx as usize, lq.ny as usize, lq.nz as usize],
-            size,
+            &outline,
+            depth,
             w.t_initial as f64,
             liquid_sat.rho * liquid_sat.c_p / time_lapse,
             &circulation,
@@ -210,6 +220,7 @@ impl Calibrated {
             floor.nz,
             floor.dx,
             floor.dz,
+            &outline.cells_inside(floor.nx, floor.nz),
             SiteParams {
                 contact_angle: pot.contact_angle as f64,
                 site_factor: pot.site_factor as f64,
@@ -231,11 +242,13 @@ impl Calibrated {
             plume_speed: 0.0,
             width: c.width,
             length: c.length,
+            outline,
         };
         let (wx, wz) = scene.surface_grid();
         let medium = WaveMedium::new(liquid_sat.sigma, liquid_sat.rho, liquid_sat.nu(), depth);
         let ripples = Ripples::new(c.width, c.length, wx as usize, wz as usize, medium, scene.time.dt as f64)
-            .map_err(|e| SceneError { problems: vec![format!("surface.wave_nodes: {e}")] })?;
+            .map_err(|e| SceneError { problems: vec![format!("surface.wave_nodes: {e}")] })?
+            .with_wall(&outline);
         let n = floor.nx * floor.nz;
         let mut cal = Calibrated {
             ripples,

@@ -18,6 +18,14 @@
 //!
 //! The mean level (mode (0, 0)) is not the waves' business and stays
 //! exactly zero: a cavity's volume is taken from the water around it.
+//!
+//! A round pot ([`Ripples::with_wall`]): the modes stay the bounding
+//! square's, and the circle is an obstruction in the manner of Tessendorf's
+//! iWave. After every modal advance the heights and their rates are brought
+//! to the nodes, set to zero outside the wall (so waves reflect off the
+//! circle, with the wall's staircase of one node and a height of zero at
+//! it), the mean over the water is taken out again so the level keeps its
+//! volume, and both go back to the modes: two more transforms a step.
 
 use crate::fast::dct::Dct2;
 use crate::fast::par;
@@ -47,6 +55,27 @@ fn propagator(omega2: f64, gamma: f64, dt: f64) -> [f64; 4] {
         (1.0, dt)
     };
     [e * (c + gamma * s), e * s, -e * omega2 * s, e * (c - gamma * s)]
+}
+
+/// Sets `field` to zero at the nodes outside `wall` and takes the mean of
+/// the rest out of the rest, summed in node order (the same bits on every
+/// target and thread count).
+fn keep_inside(field: &mut [f32], wall: &[bool]) {
+    let (mut sum, mut n) = (0.0f64, 0usize);
+    for (v, &wet) in field.iter_mut().zip(wall) {
+        if wet {
+            sum += *v as f64;
+            n += 1;
+        } else {
+            *v = 0.0;
+        }
+    }
+    let mean = (sum / n.max(1) as f64) as f32;
+    for (v, &wet) in field.iter_mut().zip(wall) {
+        if wet {
+            *v -= mean;
+        }
+    }
 }
 
 /// The surface's modes, their propagators and the grids they come from
@@ -83,6 +112,10 @@ pub struct Ripples {
     /// The splat's coefficients.
     kicks: Vec<f32>,
     heights: Vec<f32>,
+    /// A round pot's wall: whether each node lies inside (None in a box).
+    wall: Option<Vec<bool>>,
+    /// Scratch of the wall: the rates at the nodes.
+    node_rates: Vec<f32>,
 }
 
 impl Ripples {
@@ -128,9 +161,30 @@ impl Ripples {
             wz: Vec::new(),
             kicks: vec![0.0; n],
             heights: vec![0.0; n],
+            wall: None,
+            node_rates: Vec::new(),
         };
         r.set_dt(dt);
         Ok(r)
+    }
+
+    /// The same surface inside the wall of `outline` (a round pot; a box
+    /// needs no wall, its walls are the modes' own). The grid spans the
+    /// outline's rectangle.
+    pub fn with_wall(mut self, outline: &crate::scene::Outline) -> Self {
+        if outline.is_round() {
+            let inside = outline.cells_inside(self.nx, self.nz);
+            if inside.iter().any(|&b| b) {
+                self.node_rates = vec![0.0; inside.len()];
+                self.wall = Some(inside);
+            }
+        }
+        self
+    }
+
+    /// Whether node `i` (at `iz * nx + ix`) holds water.
+    pub fn is_wet(&self, i: usize) -> bool {
+        self.wall.as_ref().map_or(true, |w| w[i])
     }
 
     /// The water the waves run on.
@@ -221,6 +275,23 @@ impl Ripples {
                 *r = keep * (m[2] * a + m[3] * b);
             }
         });
+        if let Some(wall) = &self.wall {
+            // Nodes: heights (with this step's cavities) and rates.
+            self.dct.inverse(&self.eta, &mut self.heights);
+            self.dct.inverse(&self.rate, &mut self.node_rates);
+            if self.splat_any {
+                for (h, s) in self.heights.iter_mut().zip(&mut self.splat) {
+                    *h += *s;
+                    *s = 0.0;
+                }
+                self.splat_any = false;
+            }
+            keep_inside(&mut self.heights, wall);
+            keep_inside(&mut self.node_rates, wall);
+            self.dct.forward(&self.heights, &mut self.eta);
+            self.dct.forward(&self.node_rates, &mut self.rate);
+            return;
+        }
         if self.splat_any {
             self.dct.forward(&self.splat, &mut self.kicks);
             // The mean level stays: mode (0, 0) (index 0) gets no kick.

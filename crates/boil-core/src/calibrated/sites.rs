@@ -3,7 +3,8 @@
 //! running the ebullition cycle (wait, nucleate, grow on the wall's boiling
 //! heat, depart at its scattered Fritz diameter).
 //!
-//! Sites are drawn once from the seed: positions uniform over the floor,
+//! Sites are drawn once from the seed: positions uniform over the floor
+//! under water (the cells inside a round pot's wall),
 //! cavity mouths from the Wang–Dhir population (density ∝ D⁻⁶), so the
 //! number of sites active at superheat ΔT is `site_factor` × N_a(ΔT) per
 //! unit area, saturating at `max_sites` over the floor (see
@@ -108,27 +109,44 @@ pub struct SiteStep {
 }
 
 impl Sites {
-    /// Draws the sites of a floor of `nx × nz` cells of `dx × dz` \[m\] from `rng`.
-    pub fn new(nx: usize, nz: usize, dx: f32, dz: f32, params: SiteParams, rng: &mut Pcg32) -> Self {
-        let area = nx as f64 * dx as f64 * nz as f64 * dz as f64;
+    /// Draws the sites of a floor of `nx × nz` cells of `dx × dz` \[m\] from
+    /// `rng`, on the cells marked in `wet` (those under water, row-major;
+    /// all of them in a box): a point drawn on a dry cell is drawn again.
+    pub fn new(
+        nx: usize,
+        nz: usize,
+        dx: f32,
+        dz: f32,
+        wet: &[bool],
+        params: SiteParams,
+        rng: &mut Pcg32,
+    ) -> Self {
+        let wet_cells = wet.iter().filter(|&&w| w).count();
+        let area = wet_cells as f64 * dx as f64 * dz as f64;
         let n = params.max_sites as usize;
         // The smallest cavity of the set: n = factor × N(> D_min) × area with
         // N(> D) ∝ D⁻⁶.
         let per_area_at_1um = params.site_factor * cavity_density(1e-6, params.contact_angle);
         let d_min = 1e-6 * libm::pow(per_area_at_1um * area / n.max(1) as f64, 1.0 / 6.0);
         let (mut x, mut z, mut dt_act, mut cell) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-        for _ in 0..n {
-            let px = rng.next_f32() * nx as f32 * dx;
-            let pz = rng.next_f32() * nz as f32 * dz;
+        for _ in 0..if wet_cells == 0 { 0 } else { n } {
+            let (px, pz, c) = loop {
+                let px = rng.next_f32() * nx as f32 * dx;
+                let pz = rng.next_f32() * nz as f32 * dz;
+                let ix = ((px / dx) as usize).min(nx - 1);
+                let iz = ((pz / dz) as usize).min(nz - 1);
+                if wet[iz * nx + ix] {
+                    break (px, pz, iz * nx + ix);
+                }
+            };
             let u = 1.0 - rng.next_f32() as f64; // (0, 1]
             let d = cavity_diameter(u, d_min);
             x.push(px);
             z.push(pz);
             dt_act.push(activation_superheat(d, &params.liquid, &params.vapour));
-            let ix = ((px / dx) as usize).min(nx - 1);
-            let iz = ((pz / dz) as usize).min(nz - 1);
-            cell.push((iz * nx + ix) as u32);
+            cell.push(c as u32);
         }
+        let n = x.len();
         // Counting sort by cell, then by activation within each cell.
         let mut start = vec![0u32; nx * nz + 1];
         for &c in &cell {

@@ -26,6 +26,7 @@ use crate::model::bubbles::{Bubbles, Motion, BUBBLES_PER_TASK};
 use crate::physics::interface::heat_transfer_coefficient;
 use crate::physics::rise::{path_oscillation, relaxation_time, terminal_speed};
 use crate::physics::water::Liquid;
+use crate::scene::Outline;
 use crate::view::FREE;
 
 /// Diameter step of the per-size table \[m\].
@@ -86,6 +87,8 @@ pub struct Water {
     pub width: f32,
     /// Pot extent along z \[m\].
     pub length: f32,
+    /// The pot's outline (a round pot's wall is kept after the box's).
+    pub outline: Outline,
 }
 
 impl Water {
@@ -282,6 +285,7 @@ impl FreeBubbles {
                         r[j] = radius;
                         x[j] = keep_inside(x[j], radius, w.width);
                         z[j] = keep_inside(z[j], radius, w.length);
+                        (x[j], z[j], vx[j], vz[j]) = w.outline.keep_inside(x[j], z[j], vx[j], vz[j], radius);
                         if y[j] < 0.0 {
                             y[j] = 0.0;
                             vy[j] = vy[j].max(0.0);

@@ -3,7 +3,8 @@
 //!
 //! Each step, in this order:
 //! 1. heat input: `T' = T + (q − k_loss (T − T_initial)) dt`, with q \[°C/s\]
-//!    the heating rate of the sources whose shape holds the cell's centre;
+//!    the heating rate of the sources whose shape holds the cell's centre
+//!    (none outside a round pot's wall);
 //! 2. generation: every cell with `T' ≥ t_boil` (the paper's 100 °C) spawns
 //!    one bubble at a uniformly random point inside it, in row-major order;
 //! 3. diffusion: `T(t) = box_a(T')`, the mean of the (2a+1)² neighbourhood
@@ -72,9 +73,15 @@ impl FloorGrid {
     /// (for live changes of power or shape).
     pub fn set_sources(&mut self, scene: &Scene) {
         let rates = scene.heating_rates();
+        let outline = scene.outline();
         for iz in 0..self.nz {
             for ix in 0..self.nx {
                 let (x, z) = self.cell_centre(ix, iz);
+                // Cells outside a round pot's wall are not under water: unheated.
+                if !outline.contains(x, z) {
+                    self.q[iz * self.nx + ix] = 0.0;
+                    continue;
+                }
                 self.q[iz * self.nx + ix] = scene
                     .heat_sources
                     .iter()

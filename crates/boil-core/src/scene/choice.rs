@@ -66,3 +66,24 @@ impl Material {
         self.surface().name()
     }
 }
+
+/// The pot's shape: key `shape`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum PotShape {
+    /// A cylinder of diameter `container.width` (`container.length` the same).
+    #[default]
+    Round,
+    /// A rectangular box of `container.width` × `container.length`.
+    Box,
+}
+
+impl PotShape {
+    /// The word a scene writes.
+    pub const fn name(self) -> &'static str {
+        match self {
+            PotShape::Round => "round",
+            PotShape::Box => "box",
+        }
+    }
+}

@@ -4,7 +4,7 @@
 
 use super::heat_source::{HeatSource, MAX_HEAT_SOURCES};
 use super::param::{decimal_f64, format_number, round_down};
-use super::Scene;
+use super::{Model, PotShape, Scene};
 
 /// Most cells or nodes a grid may have (floor, surface or up-sampled surface):
 /// 16.8 million, about 64 MiB of f32.
@@ -30,9 +30,26 @@ impl Rule {
 /// Every rule, checked after the keys' own ranges.
 pub const RULES: &[Rule] = &[
     Rule {
-        keys: &["heat_sources[].center", "heat_sources[].min", "heat_sources[].max", "container.width", "container.length"],
-        text: "Every heat source's centre or corners lie inside the pot: x in [0, container.width], z in [0, container.length].",
+        keys: &[
+            "heat_sources[].center",
+            "heat_sources[].min",
+            "heat_sources[].max",
+            "container.width",
+            "container.length",
+            "shape",
+        ],
+        text: "Every heat source's centre or corners lie inside the pot: x in [0, container.width], z in [0, container.length]; in a round pot, within container.width / 2 of its centre.",
         check: sources_inside,
+    },
+    Rule {
+        keys: &["shape", "container.width", "container.length"],
+        text: "A round pot (shape = \"round\") has container.length equal to container.width, its diameter.",
+        check: round_is_round,
+    },
+    Rule {
+        keys: &["shape", "model"],
+        text: "A round pot needs model = \"calibrated\": the paper's ring waves reflect off the walls by images, which hold in a box only.",
+        check: round_needs_calibrated,
     },
     Rule {
         keys: &["heat_sources[].min", "heat_sources[].max"],
@@ -85,7 +102,55 @@ fn wave_nodes_power_of_two(s: &Scene, problems: &mut Vec<String>) {
     }
 }
 
+fn round_is_round(s: &Scene, problems: &mut Vec<String>) {
+    let (w, l) = (s.container.width, s.container.length);
+    if s.shape == PotShape::Round && w != l {
+        problems.push(format!(
+            "container.length must equal container.width in a round pot (shape = \"round\"; the width is its \
+             diameter), got width {w} and length {l}: set both to the diameter, or use shape = \"box\""
+        ));
+    }
+}
+
+fn round_needs_calibrated(s: &Scene, problems: &mut Vec<String>) {
+    if s.shape == PotShape::Round && s.model == Model::Paper {
+        problems.push(
+            "shape = \"round\" needs model = \"calibrated\": the paper's ring waves reflect by images, \
+             which hold in a box only; use shape = \"box\" with model = \"paper\""
+                .to_string(),
+        );
+    }
+}
+
 fn sources_inside(s: &Scene, problems: &mut Vec<String>) {
+    let outline = s.outline();
+    if outline.is_round() {
+        let [cx, cz] = outline.centre();
+        let r = outline.radius();
+        let mut inside = |key: String, p: [f32; 2]| {
+            if !(p[0].is_finite() && p[1].is_finite() && outline.contains(p[0], p[1])) {
+                problems.push(format!(
+                    "{key} must be inside the round pot, within {r} of its centre [{cx}, {cz}] \
+                     (container.width / 2), got [{}, {}]",
+                    p[0], p[1]
+                ));
+            }
+        };
+        for (i, src) in s.heat_sources.iter().enumerate() {
+            match src {
+                HeatSource::Disk { center, .. } => inside(format!("heat_sources[{i}].center"), *center),
+                HeatSource::Rect { min, max, .. } => {
+                    inside(format!("heat_sources[{i}].min"), *min);
+                    inside(format!("heat_sources[{i}].max"), *max);
+                    let corners = [[min[0], max[1]], [max[0], min[1]]];
+                    for c in corners {
+                        inside(format!("heat_sources[{i}]'s corner (from min and max)"), c);
+                    }
+                }
+            }
+        }
+        return;
+    }
     let (w, l) = (s.container.width, s.container.length);
     let mut inside = |key: String, p: [f32; 2]| {
         for (axis, v, hi, side) in [(0, p[0], w, "container.width"), (1, p[1], l, "container.length")] {

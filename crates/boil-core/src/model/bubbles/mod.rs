@@ -12,7 +12,7 @@ pub mod order;
 
 use crate::fast::par;
 use crate::maths;
-use crate::scene::Scene;
+use crate::scene::{Outline, Scene};
 use crate::view::{BubblesView, ATTACHED, FREE};
 
 /// Bubbles per parallel task in the per-bubble loops.
@@ -85,6 +85,8 @@ pub struct Motion {
     pub width: f32,
     /// Container extent along z \[m\].
     pub length: f32,
+    /// The pot's outline (a round pot's wall is kept after the box's).
+    pub outline: Outline,
 }
 
 impl Motion {
@@ -101,6 +103,7 @@ impl Motion {
             v_max: if b.v_max > 0.0 { b.v_max } else { f32::INFINITY },
             width: scene.container.width,
             length: scene.container.length,
+            outline: scene.outline(),
         }
     }
 
@@ -398,6 +401,13 @@ fn integrate_run(
         r[i] = rad;
         age[i] += m.dt;
     }
+    if m.outline.is_round() {
+        // A round wall: the whole bubble inside the circle, the velocity
+        // into the wall stopped (after the box's walls, which it lies in).
+        for i in 0..n {
+            (x[i], z[i], vx[i], vz[i]) = m.outline.keep_inside(x[i], z[i], vx[i], vz[i], r[i]);
+        }
+    }
 }
 
 /// A coordinate `c` \[m\] and its velocity `v` \[m/s\] after the walls at
@@ -446,6 +456,7 @@ mod tests {
                 (*c, *v) = (hi, v.min(0.0));
             }
         }
+        (x, z, vx, vz) = m.outline.keep_inside(x, z, vx, vz, r);
         [x, y, z, vx, vy, vz, r, b.age[i] + m.dt]
     }
 
@@ -454,7 +465,13 @@ mod tests {
         // Free and attached bubbles, rising and sinking through the floor,
         // pushed into every wall, some wider than the container; more than
         // one parallel task's worth.
-        let mut scene = crate::scene::Scene::default();
+        for shape in [crate::scene::PotShape::Box, crate::scene::PotShape::Round] {
+            integrate_matches_the_model_in(shape);
+        }
+    }
+
+    fn integrate_matches_the_model_in(shape: crate::scene::PotShape) {
+        let mut scene = crate::scene::Scene { shape, ..Default::default() };
         scene.bubbles.v_max = 0.4;
         let m = Motion::new(&scene);
         let (w, l, h) = (m.width, m.length, m.h_c);
