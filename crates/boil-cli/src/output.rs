@@ -8,7 +8,8 @@
 //! `NAME.partial`, fsync it, rename it to `NAME`, fsync the folder.
 
 use crate::error::{io, Result};
-use boil_core::scene::{decimal_f64, Container};
+use boil_core::scene::decimal_f64;
+use boil_core::Scene;
 use std::fs;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -132,8 +133,10 @@ pub fn create_dir(dir: &Path) -> Result<()> {
 /// The container as manifests write it, numbers as people write them
 /// (`0.24`, not `0.23999999463558197`). Every f32 that goes into a
 /// manifest passes through [`decimal_f64`], as here.
-pub fn container_json(c: &Container) -> serde_json::Value {
+pub fn container_json(scene: &Scene) -> serde_json::Value {
+    let c = &scene.container;
     serde_json::json!({
+        "shape": scene.shape.name(),
         "width": decimal_f64(c.width),
         "length": decimal_f64(c.length),
         "water_depth": decimal_f64(c.water_depth),

@@ -204,7 +204,7 @@ fn write_manifest(
         "frames": clock.frames,
         "frame_time": "frame k shows t = k / fps",
         "units": {"length": "m", "temperature": "degC", "time": "s", "up": "+y"},
-        "container": output::container_json(&sc.container),
+        "container": output::container_json(sc),
         "surface": {"nx": fine.nx, "nz": fine.nz, "dx": decimal_f64(fine.dx), "dz": decimal_f64(fine.dz),
                     "file": FRAME_FILES[0], "values": "height above water_depth, [iz][ix]"},
         "floor": {"nx": f.nx, "nz": f.nz, "dx": decimal_f64(f.dx), "dz": decimal_f64(f.dz),

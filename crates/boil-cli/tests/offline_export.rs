@@ -10,8 +10,9 @@ fn every_format_reads_back_with_independent_readers() {
     require("python3", "python3");
     let dir = scratch("export");
     let out = dir.join("cache");
-    // 3 frames at 10 fps from t = 1.5 s; every 8th node of the default
-    // pot's 256 × 256 smooth surface: 32 × 32 vertices.
+    // 3 frames at 10 fps from t = 1.5 s; rings 8 node spacings apart over
+    // the default round pot's 256 × 256 surface (7.5 mm): a disc of 16
+    // rings, 817 vertices.
     boil_ok(&[
         "export",
         "--seconds",
@@ -31,13 +32,13 @@ fn every_format_reads_back_with_independent_readers() {
     let run = std::process::Command::new("python3")
         .arg(reader)
         .arg(&out)
-        .args(["3", "32", "32", "0.24", "0.24", "0.10", "10"])
+        .args(["3", "16", "0", "0.24", "0.24", "0.10", "10"])
         .output()
         .expect("python3 runs");
     let err = String::from_utf8_lossy(&run.stderr);
     assert!(run.status.success(), "independent readers refused the export:\n{err}");
     let summary = String::from_utf8_lossy(&run.stdout);
-    assert!(summary.contains("3 frames, 1024 vertices"), "{summary}");
+    assert!(summary.contains("3 frames, 817 vertices"), "{summary}");
     let manifest = std::fs::read_to_string(out.join("export.json")).unwrap();
     let m: serde_json::Value = serde_json::from_str(&manifest).unwrap();
     assert!(m["container"]["width"] == 0.24 && !manifest.contains("0.2399"), "{manifest}");

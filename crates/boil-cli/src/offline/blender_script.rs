@@ -10,9 +10,9 @@
 //! `blender --python open_in_blender.py` or from Blender's text editor, and
 //! under the `bpy` module (what the tests do).
 
-/// The script for a cache of `frames` frames at `fps` of a pot holding
-/// water `depth` \[m\] deep.
-pub fn script(fps: f64, frames: usize, depth: f32) -> String {
+/// The script for a cache of `frames` frames at `fps` of a pot (`round`, or
+/// a box) holding water `depth` \[m\] deep.
+pub fn script(fps: f64, frames: usize, depth: f32, round: bool) -> String {
     // Blender stores the rate as an integer over a base: 29.97 = 30 / 1.001.
     let (fps_int, fps_base) = if (fps - fps.round()).abs() < 1e-9 {
         (fps.round() as u32, 1.0)
@@ -24,7 +24,8 @@ pub fn script(fps: f64, frames: usize, depth: f32) -> String {
     let mut s = String::new();
     s.push_str(HEADER);
     s.push_str(&format!(
-        "FPS, FPS_BASE = {fps_int}, {fps_base:?}\nFIRST, LAST = 0, {last}\nDEPTH = {depth:?}\n\n"
+        "FPS, FPS_BASE = {fps_int}, {fps_base:?}\nFIRST, LAST = 0, {last}\nDEPTH = {depth:?}\nROUND = {}\n\n",
+        if round { "True" } else { "False" }
     ));
     s.push_str(BODY);
     s
@@ -40,6 +41,7 @@ Written by `boil export`; units are metres, the cache is y up and Blender's
 import turns it z up.
 """
 
+import math
 import os
 
 import bpy
@@ -77,15 +79,24 @@ def _water_box(scene):
 
 
 def _pot(scene, box):
-    """An open steel box around the water, 2 mm walls, rim 3 cm above it."""
+    """An open steel pot around the water (a cylinder when ROUND, else a
+    box), 2 mm walls, rim 3 cm above the water."""
     if bpy.data.objects.get("Pot"):
         return
     (x0, y0, z0), (x1, y1, z1) = box
     wall, rim = 0.002, z1 + 0.03
-    x0, y0, x1, y1, z0 = x0 - wall, y0 - wall, x1 + wall, y1 + wall, z0 - wall
-    v = [(x0, y0, z0), (x1, y0, z0), (x1, y1, z0), (x0, y1, z0),
-         (x0, y0, rim), (x1, y0, rim), (x1, y1, rim), (x0, y1, rim)]
-    f = [(0, 3, 2, 1), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7)]
+    if ROUND:
+        n = 128
+        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+        r = (x1 - x0) / 2 + wall
+        ring = [(cx + r * math.cos(2 * math.pi * k / n), cy + r * math.sin(2 * math.pi * k / n)) for k in range(n)]
+        v = [(x, y, z0 - wall) for x, y in ring] + [(x, y, rim) for x, y in ring]
+        f = [tuple(reversed(range(n)))] + [(k, (k + 1) % n, n + (k + 1) % n, n + k) for k in range(n)]
+    else:
+        x0, y0, x1, y1, z0 = x0 - wall, y0 - wall, x1 + wall, y1 + wall, z0 - wall
+        v = [(x0, y0, z0), (x1, y0, z0), (x1, y1, z0), (x0, y1, z0),
+             (x0, y0, rim), (x1, y0, rim), (x1, y1, rim), (x0, y1, rim)]
+        f = [(0, 3, 2, 1), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7)]
     mesh = bpy.data.meshes.new("Pot")
     mesh.from_pydata(v, [], f)
     pot = bpy.data.objects.new("Pot", mesh)
@@ -150,9 +161,10 @@ mod tests {
 
     #[test]
     fn the_rate_is_an_integer_over_a_base() {
-        let s = script(30.0, 6, 0.1);
+        let s = script(30.0, 6, 0.1, true);
+        assert!(s.contains("ROUND = True\n"), "{s}");
         assert!(s.contains("FPS, FPS_BASE = 30, 1.0\nFIRST, LAST = 0, 5\n"), "{s}");
-        let s = script(29.97, 3, 0.1);
+        let s = script(29.97, 3, 0.1, false);
         assert!(s.contains("FPS, FPS_BASE = 30, 1.001001001001001"), "{s}");
     }
 }

@@ -52,11 +52,15 @@ pub fn export(args: &ExportArgs) -> Result<()> {
     let mut usda = if w.usda { Some(UsdaWriter::new(&out.join(USDA_PARTS))?) } else { None };
     let bar = crate::progress::bar(clock.frames as u64, "frames");
     snapshot::preroll(&mut sim, args.start)?;
-    let mut mesh_info = (0, 0);
+    let mut mesh_info = serde_json::Value::Null;
     frames::drive(&mut sim, &clock, |k, sim, _| -> Result<()> {
         let snap = Snapshot::take(sim, k);
         let mesh = SurfaceMesh::from_snapshot(&snap, args.stride as usize);
-        mesh_info = (mesh.mx, mesh.mz);
+        mesh_info = if snap.round {
+            json!({"shape": "disc", "rings": mesh.mx - 1, "vertices": mesh.vertex_count(), "stride": args.stride})
+        } else {
+            json!({"shape": "grid", "vertices_x": mesh.mx, "vertices_z": mesh.mz, "stride": args.stride})
+        };
         let path = |pattern: &str| out.join(out_dir::frame_file(pattern, k));
         if w.obj {
             output::write_atomic(&path(OBJ), &export_obj::surface(&mesh, k, snap.time, args.up))?;
@@ -76,7 +80,8 @@ pub fn export(args: &ExportArgs) -> Result<()> {
     if let Some(u) = usda {
         u.finish(&out.join(USDA), args.sim.fps, args.start)?;
         let depth = sim.scene().container.water_depth;
-        let script = super::blender_script::script(args.sim.fps, clock.frames, depth);
+        let round = sim.scene().outline().is_round();
+        let script = super::blender_script::script(args.sim.fps, clock.frames, depth, round);
         output::write_atomic(&out.join(BLENDER_SCRIPT), script.as_bytes())?;
     }
     bar.finish_and_clear();
@@ -109,7 +114,7 @@ fn write_manifest(
     sim: &Simulation,
     clock: &FrameClock,
     w: Wanted,
-    mesh: Option<(usize, usize)>,
+    mesh: Option<serde_json::Value>,
 ) -> Result<()> {
     let sc = sim.scene();
     let manifest = json!({
@@ -123,8 +128,8 @@ fn write_manifest(
         "frames": clock.frames,
         "frame_time": "frame k shows t = start + k / fps seconds of simulated time",
         "units": {"length": "m", "time": "s", "up": match args.up { Up::Y => "+y", Up::Z => "+z" }},
-        "container": output::container_json(&sc.container),
-        "surface": mesh.map(|(mx, mz)| json!({"vertices_x": mx, "vertices_z": mz, "stride": args.stride})),
+        "container": output::container_json(sc),
+        "surface": mesh,
         "files": {
             "obj": w.obj.then_some(OBJ),
             "ply": w.ply.then_some(PLY),

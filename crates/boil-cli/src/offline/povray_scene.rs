@@ -121,6 +121,7 @@ mod tests {
             width: 0.2,
             length: 0.2,
             depth: 0.1,
+            round: false,
             nx: 4,
             nz: 4,
             heights: vec![0.0; 16],

@@ -36,6 +36,9 @@ pub struct Snapshot {
     pub length: f32,
     /// Still water depth h_c \[m\].
     pub depth: f32,
+    /// Whether the pot is round: a cylinder of diameter `width` (its water
+    /// is the disc inside; the heights outside are zero).
+    pub round: bool,
     /// Fine surface nodes along x.
     pub nx: usize,
     /// Fine surface nodes along z.
@@ -75,6 +78,7 @@ impl Snapshot {
             width: c.width,
             length: c.length,
             depth: c.water_depth,
+            round: sim.scene().outline().is_round(),
             nx: s.nx,
             nz: s.nz,
             heights: s.heights.to_vec(),

@@ -2,6 +2,10 @@
 
 Usage: check_export.py DIR FRAMES NX NZ WIDTH LENGTH DEPTH FPS
 
+NX x NZ is a box's vertex grid; NZ = 0 means a round pot's disc of NX rings
+(1 + 3 NX (NX + 1) vertices, 6 NX^2 triangles, inside the circle of
+diameter WIDTH).
+
 Parses every OBJ, binary PLY (surface and bubble points) and the USDA layer
 without using boil's own code, and checks counts, frame numbers, bounds and
 that the formats agree with each other. Exits non-zero with a message on the
@@ -110,10 +114,20 @@ def main():
     width, length, depth, fps = map(float, sys.argv[5:9])
     manifest = json.load(open(os.path.join(d, "export.json")))
     check(manifest["frames"] == frames, f"export.json frames {manifest['frames']} != {frames}")
-    nverts, ntris = nx * nz, 2 * (nx - 1) * (nz - 1)
+    round_pot = nz == 0
+    if round_pot:
+        nverts, ntris = 1 + 3 * nx * (nx + 1), 6 * nx * nx
+        surface = manifest["surface"]
+        check(surface["shape"] == "disc" and surface["rings"] == nx, f"export.json surface {surface}, want a disc of {nx} rings")
+        check(manifest["container"]["shape"] == "round", f"export.json container {manifest['container']}")
+    else:
+        nverts, ntris = nx * nz, 2 * (nx - 1) * (nz - 1)
 
     def in_pot(p, what):
         check(0 <= p[0] <= width and 0 <= p[2] <= length, f"{what}: {p} outside the pot")
+        if round_pot:
+            r = math.hypot(p[0] - width / 2, p[2] - length / 2)
+            check(r <= width / 2 * (1 + 1e-5), f"{what}: {p} outside the round pot ({r} m from its axis)")
 
     bubble_counts = []
     for k in range(frames):
