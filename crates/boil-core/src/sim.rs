@@ -404,6 +404,7 @@ impl Simulation {
         if let Some(cal) = self.calibrated.as_deref_mut() {
             cal.ripples.set_dt(dt as f64);
             cal.ripples.step();
+            cal.level.step(dt as f64, &self.bubbles, &cal.liquid, cal.water.plume_speed);
         }
         self.surface_phases(&mut st, &mut clock);
 
@@ -415,7 +416,12 @@ impl Simulation {
         (st.bubbles_free, st.bubbles_attached) = (free, self.bubbles.len() - free);
         st.waves = self.waves.len();
         st.floor_t = self.floor.min_mean_max();
-        let (lo, hi, surface_finite) = min_max(&self.heights);
+        // A round pot's surface: the water's nodes only (those outside the wall are 0).
+        let wall = self.calibrated.as_deref().and_then(|c| c.ripples.wall());
+        let (lo, hi, surface_finite) = match wall {
+            Some(w) if w.len() == self.heights.len() => min_max_where(&self.heights, w),
+            _ => min_max(&self.heights),
+        };
         st.surface = (lo, hi);
         self.health = Health::default();
         self.health.note(Part::Floor, st.floor_t.1.is_finite());
@@ -574,6 +580,7 @@ impl Simulation {
     fn surface_phases(&mut self, st: &mut StepStats, clock: &mut Stopwatch) {
         if let Some(cal) = self.calibrated.as_deref() {
             self.heights.copy_from_slice(cal.ripples.heights());
+            cal.level.add_to(&mut self.heights, self.grid.nx, self.grid.nz);
         } else {
             self.heights.fill(0.0);
             let order = self.scene.waves.reflection_order;
@@ -633,6 +640,16 @@ fn same_phase(b: &Bubbles, i: usize, j: usize) -> bool {
 }
 
 /// Min, max and whether every value is finite.
+fn min_max_where(v: &[f32], keep: &[bool]) -> (f32, f32, bool) {
+    use crate::maths::{max, min};
+    v.iter()
+        .zip(keep)
+        .filter(|(_, &k)| k)
+        .fold((f32::INFINITY, f32::NEG_INFINITY, true), |(lo, hi, ok), (&x, _)| {
+            (min(lo, x), max(hi, x), ok & x.is_finite())
+        })
+}
+
 fn min_max(v: &[f32]) -> (f32, f32, bool) {
     use crate::maths::{max, min};
     v.iter().fold((f32::INFINITY, f32::NEG_INFINITY, true), |(lo, hi, ok), &x| {

@@ -149,3 +149,48 @@ fn a_boiling_round_pot_keeps_its_bubbles_and_sites_inside_the_wall() {
         }
     }
 }
+
+#[test]
+fn a_rolling_boil_swells_the_level_by_its_vapour_and_domes_over_the_burner() {
+    let scene = boil_core::presets::get("default").unwrap().unwrap();
+    let mut sim = Simulation::new(scene).unwrap();
+    let mut void_over_area = Vec::new();
+    for k in 0..150 {
+        sim.try_step().unwrap();
+        if k >= 90 {
+            let b = sim.bubbles();
+            let void: f64 =
+                (0..b.len()).map(|i| 4.0 / 3.0 * std::f64::consts::PI * (b.radius[i] as f64).powi(3)).sum();
+            void_over_area.push(void / sim.scene().outline().area());
+        }
+    }
+    let level = &sim.calibrated().unwrap().level;
+    // The swell follows the vapour held (over a long wave's crossing time,
+    // 0.24 s): within a fifth of the last second's mean void over the area.
+    let held = void_over_area.iter().sum::<f64>() / void_over_area.len() as f64;
+    assert!(held > 1e-3, "a rolling boil holds millimetres of vapour: {held} m");
+    assert!((level.swell / held - 1.0).abs() < 0.2, "swell {} m against {held} m held", level.swell);
+    // The dome: millimetres over the mean, highest over the burner.
+    assert!(level.dome > 2e-3, "dome {} m", level.dome);
+    let field = level.field();
+    let n = boil_core::calibrated::level::CELLS;
+    let top = (0..field.len()).max_by(|&a, &b| field[a].total_cmp(&field[b])).unwrap();
+    let cell = 2.0 * R / n as f32;
+    let (x, z) = (((top % n) as f32 + 0.5) * cell, ((top / n) as f32 + 0.5) * cell);
+    assert!((x - R).hypot(z - R) < 0.04, "the dome's top at ({x}, {z})");
+    // And the surface carries it: the water's mean height is the swell.
+    let surface = sim.surface();
+    let wall = sim.calibrated().unwrap().ripples.wall().unwrap().to_vec();
+    let (sum, count) = surface
+        .heights
+        .iter()
+        .zip(&wall)
+        .filter(|(_, &w)| w)
+        .fold((0.0f64, 0usize), |(s, n), (&h, _)| (s + h as f64, n + 1));
+    assert!(
+        (sum / count as f64 / level.swell - 1.0).abs() < 0.05,
+        "mean height {} against swell {}",
+        sum / count as f64,
+        level.swell
+    );
+}

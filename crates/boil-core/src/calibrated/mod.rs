@@ -15,6 +15,8 @@
 //!   circulation, growing or condensing;
 //! - [`ripples`]: the water surface, capillary-gravity waves evolved mode
 //!   by mode, fed by the pops' cavities;
+//! - [`level`]: the slow level under the ripples, the vapour's swell and
+//!   the plume's dome;
 //! - this file: the set-up from the scene, the order of the phases and the
 //!   energy books.
 //!
@@ -26,6 +28,7 @@
 //! E₀ + burner − popped vapour − surface − walls, to rounding
 //! ([`Ledger::imbalance`]).
 
+pub mod level;
 pub mod liquid;
 pub mod pot;
 pub mod ripples;
@@ -42,6 +45,7 @@ use crate::physics::water::{hydrostatic_pressure, p_sat, pressure_at_altitude, r
 use crate::physics::{G, PI};
 use crate::rng::Pcg32;
 use crate::scene::{Scene, SceneError};
+use level::Level;
 use liquid::{LiquidGrid, Losses};
 use pot::{FloorHeat, PotFloor};
 use ripples::Ripples;
@@ -135,6 +139,8 @@ pub struct Calibrated {
     pub water: Water,
     /// The water surface's waves.
     pub ripples: Ripples,
+    /// The water's level: the vapour's swell and the plume's dome.
+    pub level: Level,
     /// Saturated liquid at the surface's saturation temperature.
     pub liquid_sat: Liquid,
     /// Saturated vapour at the surface's pressure.
@@ -252,6 +258,7 @@ impl Calibrated {
         let n = floor.nx * floor.nz;
         let mut cal = Calibrated {
             ripples,
+            level: Level::new(&outline, depth),
             liquid,
             floor: floor_heat,
             sites,

@@ -182,6 +182,11 @@ impl Ripples {
         self
     }
 
+    /// A round pot's wall: whether each node holds water (None in a box).
+    pub fn wall(&self) -> Option<&[bool]> {
+        self.wall.as_deref()
+    }
+
     /// Whether node `i` (at `iz * nx + ix`) holds water.
     pub fn is_wet(&self, i: usize) -> bool {
         self.wall.as_ref().map_or(true, |w| w[i])
