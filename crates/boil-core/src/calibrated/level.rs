@@ -5,8 +5,9 @@
 //!   the depth the pressure at the floor evens out, so the column over
 //!   (x, z) stands higher by the vapour it holds: η_v = V(x, z), the bubble
 //!   volume per unit area, spread over a Gaussian of standard deviation
-//!   [`SPREAD_DEPTHS`] h (each column's volume shared among the wet cells
-//!   so that none is lost at the wall). Its mean over the pot is the void
+//!   [`SPREAD_DEPTHS`] h, separably: along x over the wet cells of each
+//!   row, then along z over the wet cells of each column, each pass's
+//!   weights normalised over those cells, so that none is lost at the wall. Its mean over the pot is the void
 //!   volume over the pot's area, exactly.
 //! - Dome: the plume's upflow, turned aside at the surface, lifts it by its
 //!   stagnation head η_p = w² / (2 g) where it rises (w the upward speed at
@@ -46,6 +47,9 @@ pub struct Level {
     nearest: Vec<usize>,
     /// Spread weights along an axis, by cell offset (0 … reach).
     kernel: Vec<f64>,
+    /// For each cell, the sum of its weights over the wet cells of its row
+    /// (\[0\]) and of its column (\[1\]).
+    norm: [Vec<f64>; 2],
     /// Scratch: vapour volume per cell \[m³\], then spread.
     volume: Vec<f64>,
     spread: Vec<f64>,
@@ -83,6 +87,17 @@ impl Level {
                 libm::exp(-0.5 * u * u)
             })
             .collect();
+        let kernel: Vec<f64> = kernel;
+        let reach = kernel.len() - 1;
+        let range = |c: usize| c.saturating_sub(reach)..(c + reach + 1).min(CELLS);
+        let mut norm = [vec![0.0; CELLS * CELLS], vec![0.0; CELLS * CELLS]];
+        for iz in 0..CELLS {
+            for ix in 0..CELLS {
+                let c = iz * CELLS + ix;
+                norm[0][c] = range(ix).filter(|&j| wet[iz * CELLS + j]).map(|j| kernel[ix.abs_diff(j)]).sum();
+                norm[1][c] = range(iz).filter(|&j| wet[j * CELLS + ix]).map(|j| kernel[iz.abs_diff(j)]).sum();
+            }
+        }
         let span = (outline.width.max(outline.length)) as f64;
         Level {
             outline: *outline,
@@ -91,6 +106,7 @@ impl Level {
             wet,
             nearest,
             kernel,
+            norm,
             volume: vec![0.0; CELLS * CELLS],
             spread: vec![0.0; CELLS * CELLS],
             eta: vec![0.0; CELLS * CELLS],
@@ -111,39 +127,49 @@ impl Level {
             let iz = ((z as f64 / self.d[1]) as usize).min(n - 1);
             self.volume[iz * n + ix] += 4.0 / 3.0 * core::f64::consts::PI * r * r * r;
         }
-        // Spread each cell's volume over the wet cells around it, its weights
+        // Spread each cell's volume along x over the wet cells of its row,
+        // then along z over the wet cells of its column, each pass's weights
         // normalised over those cells, so the total stays.
-        self.spread.fill(0.0);
         let reach = self.kernel.len() - 1;
         let range = |c: usize| c.saturating_sub(reach)..(c + reach + 1).min(n);
+        self.spread.fill(0.0);
         for iz in 0..n {
             for ix in 0..n {
-                let v = self.volume[iz * n + ix];
+                let c = iz * n + ix;
+                let v = self.volume[c];
                 if v == 0.0 {
                     continue;
                 }
-                let mut total = 0.0;
-                for jz in range(iz) {
-                    for jx in range(ix) {
-                        if self.wet[jz * n + jx] {
-                            total += self.kernel[ix.abs_diff(jx)] * self.kernel[iz.abs_diff(jz)];
-                        }
-                    }
-                }
-                if total <= 0.0 {
+                let norm = self.norm[0][c];
+                if norm <= 0.0 {
+                    self.spread[self.nearest[c]] += v;
                     continue;
                 }
-                let scale = v / total;
-                for jz in range(iz) {
-                    for jx in range(ix) {
-                        if self.wet[jz * n + jx] {
-                            self.spread[jz * n + jx] +=
-                                scale * self.kernel[ix.abs_diff(jx)] * self.kernel[iz.abs_diff(jz)];
-                        }
+                for jx in range(ix) {
+                    if self.wet[iz * n + jx] {
+                        self.spread[iz * n + jx] += v * self.kernel[ix.abs_diff(jx)] / norm;
                     }
                 }
             }
         }
+        self.volume.fill(0.0);
+        for iz in 0..n {
+            for ix in 0..n {
+                let c = iz * n + ix;
+                let v = self.spread[c];
+                if v == 0.0 {
+                    continue;
+                }
+                // A wet cell: its column holds at least itself.
+                let norm = self.norm[1][c];
+                for jz in range(iz) {
+                    if self.wet[jz * n + ix] {
+                        self.volume[jz * n + ix] += v * self.kernel[iz.abs_diff(jz)] / norm;
+                    }
+                }
+            }
+        }
+        std::mem::swap(&mut self.volume, &mut self.spread);
         // The plume's stagnation head, less its mean over the water.
         let area = self.d[0] * self.d[1];
         let (mut head_sum, mut wet_cells) = (0.0, 0usize);
