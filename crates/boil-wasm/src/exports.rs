@@ -215,7 +215,8 @@ pub unsafe extern "C" fn boil_sim_drop_pebble(h: *mut WasmSim, x: f32, z: f32, s
     sim(h).drop_pebble(x, z, size) as u8
 }
 
-/// Writes the layout JSON (grids, container, caps, stats names).
+/// Writes the layout JSON (the pot's shape, grids, container, caps, stats
+/// names).
 ///
 /// # Safety
 /// `h` must be a live handle.

@@ -116,17 +116,20 @@ impl WasmSim {
         c.bytes(&self.sim.waves())
     }
 
-    /// Grid sizes and spacings, container, caps and the names of every
-    /// slot, as JSON (rare data, copied): `{container, floor, coarse, fine,
-    /// bubble_cap, dt, stats: [name…], bubble_columns: [{name, type}…],
-    /// wave_columns: [{name, type}…]}`. Numbers are the shortest decimals
-    /// of their f32 values.
+    /// Grid sizes and spacings, the pot's shape, container, caps and the
+    /// names of every slot, as JSON (rare data, copied): `{shape, container,
+    /// floor, coarse, fine, bubble_cap, dt, stats: [name…], bubble_columns:
+    /// [{name, type}…], wave_columns: [{name, type}…]}`. `shape` is the
+    /// scene's word (`"round"`: a cylinder of diameter `container.width`;
+    /// `"box"`), so the page draws the pot the simulation runs. Numbers are
+    /// the shortest decimals of their f32 values.
     pub fn layout_json(&self) -> String {
         let s = self.sim.scene();
         let (f, c, fine) = (self.sim.floor(), self.sim.surface(), self.sim.fine_surface());
         let grid = |nx: usize, nz: usize, dx: f32, dz: f32| serde_json::json!({ "nx": nx, "nz": nz, "dx": decimal_f64(dx), "dz": decimal_f64(dz) });
         let k = &s.container;
         serde_json::json!({
+            "shape": s.outline().shape.name(),
             "container": { "width": decimal_f64(k.width), "length": decimal_f64(k.length), "water_depth": decimal_f64(k.water_depth) },
             "floor": grid(f.nx, f.nz, f.dx, f.dz),
             "coarse": grid(c.nx, c.nz, c.dx, c.dz),
@@ -206,6 +209,19 @@ mod tests {
         assert_eq!(waves[WaveColumn::Size as usize]["type"], "u32");
         assert_eq!(layout["bubble_columns"][BubbleColumn::Phase as usize]["name"], "phase");
         assert_eq!(layout["container"]["width"], 0.24, "numbers as people write them");
+    }
+
+    #[test]
+    fn the_layout_says_the_pots_shape() {
+        let shape = |toml: &str| {
+            let layout: serde_json::Value = serde_json::from_str(&WasmSim::from_toml(toml).unwrap().layout_json()).unwrap();
+            layout["shape"].as_str().unwrap().to_string()
+        };
+        assert_eq!(shape(""), "round", "the default pot is round");
+        let preset = |name: &str| boil_core::presets::PRESETS.iter().find(|p| p.name == name).unwrap().toml;
+        assert_eq!(shape(preset("paper")), "box");
+        assert_eq!(shape(preset("griddle")), "box");
+        assert_eq!(shape("shape = \"box\"\n"), "box");
     }
 
     #[test]
