@@ -7,7 +7,6 @@ import { toast } from "./errors";
 import { FixedStep, STEP_BUDGET_MS } from "./loop";
 import { BubbleColumns } from "./render/columns";
 import { DEFAULT_VIEW, type ViewOptions, type ViewRenderer } from "./render/renderer";
-import { defaultPotShape, type PotShape } from "./render/shape";
 import type { ViewName } from "./render/views";
 import { type SceneJson } from "./scene";
 import { toToml } from "./toml";
@@ -36,7 +35,6 @@ export class App {
     [this.sim, this.columns] = this.build(toml);
     this.scene = this.sim.sceneJson() as SceneJson;
     this.loop = new FixedStep(this.scene.time.dt);
-    this.view.potShape = this.defaultPotShape();
     this.attach(true);
   }
 
@@ -73,15 +71,7 @@ export class App {
   private attach(frame: boolean): void {
     this.renderer.setScene({ sim: this.sim, columns: this.columns, burners: this.scene.heat_sources, tBoil: this.scene.floor.t_boil }, frame);
     this.renderer.apply(this.view);
-    // Framed again with the pot's shape applied (round or box outlines frame differently).
-    if (frame) this.renderer.setView("three-quarter");
     this.applyMethods();
-  }
-
-  /** How the current scene's pot is drawn unless the view bar says otherwise. */
-  defaultPotShape(): PotShape {
-    const c = this.sim.layout.container;
-    return defaultPotShape(c.width, c.length);
   }
 
   private applyMethods(): void {
@@ -94,7 +84,6 @@ export class App {
     this.scene = this.sim.sceneJson() as SceneJson;
     this.loop.dt = this.scene.time.dt;
     this.loop.clear();
-    this.view.potShape = this.defaultPotShape();
     this.attach(true);
     for (const f of this.listeners) f();
     this.changed();
@@ -111,8 +100,11 @@ export class App {
   commitScene(needsRebuild: boolean): void {
     const toml = toToml(this.scene);
     if (needsRebuild) {
+      const shape = this.sim.layout.shape;
       this.replace(toml);
       this.attach(false);
+      // Another pot: the view is framed again for its outline.
+      if (this.sim.layout.shape !== shape) this.goTo(this.renderer.viewName);
     } else {
       this.sim.setScene(toml);
       this.renderer.updateBurners(this.scene.heat_sources, this.scene.floor.t_boil);

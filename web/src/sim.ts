@@ -52,8 +52,15 @@ export interface ColumnInfo<N extends string> {
   type: "f32" | "u32" | "u8" | "f64";
 }
 
+/** The pot's shape as a scene writes it (key `shape`): a cylinder of diameter container.width, or a box. */
+export type PotShape = "round" | "box";
+/** The words of PotShape, as the panel offers them. */
+export const POT_SHAPES: readonly PotShape[] = ["round", "box"];
+
 /** What boil_sim_layout reports (rare data, copied as JSON). */
 export interface Layout {
+  /** The pot the simulation runs: the page draws this one. */
+  shape: PotShape;
   container: { width: number; length: number; water_depth: number };
   floor: GridLayout;
   coarse: GridLayout;

@@ -5,11 +5,12 @@
 import type { App } from "./app";
 import { Recorder } from "./capture";
 import type { ParamKey } from "./generated/schema";
+import { rimHeight, WALL } from "./render/pot";
 import type { ViewOptions } from "./render/renderer";
 import type { GpuInfo } from "./render/quality";
 import type { ViewName } from "./render/views";
 import { getParam } from "./scene";
-import type { Schema } from "./sim";
+import type { PotShape, Schema } from "./sim";
 
 export interface BubbleSummary {
   count: number;
@@ -40,8 +41,10 @@ export interface TestHook {
   container(): { width: number; length: number; water_depth: number };
   /** Moves the camera to a named view. */
   view(name: ViewName): void;
-  /** The view options now (pot shape, glass, paper mode, ...). */
+  /** The view options now (glass, paper mode, ...). */
   viewOptions(): ViewOptions;
+  /** The pot: its shape as the simulation runs it (layout) and as it is drawn, and its rim's height and reach outside the inner wall [m]. */
+  pot(): { simulated: PotShape; drawn: PotShape | null; rim: { height: number; outside: number } };
   /** Changes view options (paper mode, B-spline, glass, ...). */
   setView(v: Partial<ViewOptions>): void;
   /** Renders once, waiting for the GPU after each pass: wall time per pass [ms]. */
@@ -141,6 +144,11 @@ export function installTestHook(app: App, gpu: GpuInfo, schema: Schema, afterRen
     },
     view: (name) => app.goTo(name),
     viewOptions: () => ({ ...app.view }),
+    pot: () => ({
+      simulated: app.sim.layout.shape,
+      drawn: app.renderer.potShape,
+      rim: { height: rimHeight(app.sim.layout.container.water_depth), outside: WALL },
+    }),
     setView: (v) => app.setView(v),
     record: (frames) =>
       new Promise((resolve, reject) => {

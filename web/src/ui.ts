@@ -9,7 +9,7 @@ import type { App } from "./app";
 import { screenshot, Recorder } from "./capture";
 import { toast } from "./errors";
 import { addParam, labelOf } from "./paramcontrols";
-import type { ParamInfo, PresetInfo, Schema } from "./sim";
+import { POT_SHAPES, type ParamInfo, type PresetInfo, type Schema } from "./sim";
 import { BURNER_LAYOUTS, type BurnerLayout, getParam, setBurnerLayout, setParam, setTotalPower, totalPower } from "./scene";
 
 /** Appended to the tooltip of a key that needs a new simulation. */
@@ -18,6 +18,10 @@ const RESTART_NOTE = " Changing it restarts the simulation.";
 const LIVE_COMMIT_MS = 100;
 /** Folder title mark for a section whose keys restart. */
 const RESTART_MARK = " ↻";
+/** Appended to the tooltip of the container's width and length. */
+const DIAMETER_NOTE = " In a round pot it is the diameter: width and length change together.";
+/** The container's plan size keys (a round pot keeps them equal). */
+const PLAN_KEYS: readonly string[] = ["container.width", "container.length"];
 
 export interface PanelHooks {
   loadPreset(name: string): void;
@@ -45,6 +49,18 @@ export class Panel {
     for (const o of Array.from(preset.$select.options)) o.title = presets.find((p) => p.name === o.value)?.description ?? "";
     scene.add({ open: () => this.openFile(hooks) }, "open").name("open scene file…");
     scene.add({ save: () => this.saveToml() }, "save").name("save scene as TOML");
+    const shapeKey = schema.text.find((t) => t.key === "shape");
+    const potShape = {
+      get shape(): string {
+        return app.scene.shape;
+      },
+      set shape(v: string) {
+        app.scene.shape = v;
+      },
+    };
+    const shape = scene.add(potShape, "shape", POT_SHAPES).name(shapeKey?.label ?? "pot shape");
+    shape.domElement.title = (shapeKey?.help ?? "") + RESTART_NOTE;
+    this.bind(shape, undefined, true);
     for (const p of schema.params.filter((q) => q.section === "")) this.param(scene, p);
 
     const source = (field: string): ParamInfo => {
@@ -91,11 +107,19 @@ export class Panel {
 
   /** A control for scene key `p`, reading and writing the app's current scene. */
   private param(folder: GUI, p: ParamInfo & { key: Schema["params"][number]["key"] }): void {
+    const plan = PLAN_KEYS.includes(p.key);
+    const set = (v: number): void => {
+      // A round pot's width is its diameter: the length follows (the core refuses them unequal).
+      if (plan && this.app.scene.shape === "round") {
+        this.app.scene.container.width = v;
+        this.app.scene.container.length = v;
+      } else setParam(this.app.scene, p.key, v);
+    };
     const c = addParam(
       folder,
       p,
-      { get: () => getParam(this.app.scene, p.key), set: (v) => setParam(this.app.scene, p.key, v) },
-      p.restart ? RESTART_NOTE : "",
+      { get: () => getParam(this.app.scene, p.key), set },
+      (plan ? DIAMETER_NOTE : "") + (p.restart ? RESTART_NOTE : ""),
     );
     c.name(labelOf(p));
     this.bind(c, undefined, p.restart);

@@ -1,5 +1,5 @@
-// The view bar: named camera views, a reset, and the pot's look (glass walls,
-// round drawing), outside the parameter panel. Buttons show which view and
+// The view bar: named camera views, a reset, and glass walls, outside the
+// parameter panel (the pot's shape is the scene's: round or box as it runs). Buttons show which view and
 // which looks are on; redraw is called after each click (the test page has no
 // animation loop).
 import type { App } from "./app";
@@ -15,18 +15,12 @@ export class ViewBar {
   private readonly buttons = new Map<string, HTMLButtonElement>();
 
   constructor(private readonly app: App, private readonly root: HTMLElement, private readonly redraw: () => void) {
-    this.add("reset", "reset view", "Back to the default view (three-quarter, steel walls, the scene's pot shape)", () => {
-      app.setView({ glass: false, potShape: app.defaultPotShape() });
+    this.add("reset", "reset view", "Back to the default view (three-quarter, steel walls)", () => {
+      app.setView({ glass: false });
       app.goTo("three-quarter");
     });
     for (const [name, label, title] of VIEW_BUTTONS) this.add(`view-${name}`, label, title, () => app.goTo(name));
     this.add("glass", "glass walls", "Glass walls instead of steel: see into the water from the side", () => app.setView({ glass: !app.view.glass }));
-    this.add(
-      "round",
-      "round pot",
-      "Draw a round pot (the simulation stays a box: bubbles in its corners are hidden)",
-      () => app.setView({ potShape: app.view.potShape === "box" ? "cylinder" : "box" }),
-    );
     app.onChange(() => this.refresh());
     this.refresh();
   }
@@ -50,6 +44,5 @@ export class ViewBar {
     const current = this.app.renderer.viewName;
     for (const [name] of VIEW_BUTTONS) this.buttons.get(`view-${name}`)?.setAttribute("aria-pressed", String(current === name));
     this.buttons.get("glass")?.setAttribute("aria-pressed", String(v.glass));
-    this.buttons.get("round")?.setAttribute("aria-pressed", String(v.potShape === "cylinder"));
   }
 }

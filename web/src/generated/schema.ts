@@ -16,6 +16,8 @@ export interface SceneJson {
   model: string;
   /** The pot floor's material, which sets its boiling curve (calibrated model): "steel", "polished_steel", "aluminium", "copper" or "enamel". */
   material: string;
+  /** The pot's shape: "round" (a cylinder of diameter container.width, with container.length the same; calibrated model) or "box" (container.width × container.length). */
+  shape: string;
   /** Seed of the random numbers: the same scene and seed give the same frames, bit for bit. */
   seed: number;
   /** The pot: a rectangular container with vertical walls, and the water in it. */

@@ -1,5 +1,5 @@
 // The pot: a steel shell swept along the container's outline (render/shape.ts
-// decides box or cylinder): inner walls, a rounded rim, outer walls, a base
+// has the simulation's round or box outline): inner walls, a rounded rim, outer walls, a base
 // with a rounded edge and its bottom, every part meeting the next edge to
 // edge (no coplanar faces, so nothing z-fights), and two loop handles. The
 // inside (floor and the inner walls above the water) is drawn with the same

@@ -21,10 +21,10 @@ import { Caustics } from "./caustics";
 import type { BubbleColumns } from "./columns";
 import { FloorTemperature } from "./floor";
 import { heatRampTexture } from "./heatmap";
-import { type BurnerShape, Pot } from "./pot";
+import { type BurnerShape, Pot, rimHeight, WALL } from "./pot";
 import { type Quality, SETTINGS } from "./quality";
 import { makeMaterial } from "./shaders";
-import { type PotShape, shapeDefines } from "./shape";
+import { type Plan, planContains, type PotShape, shapeDefines } from "./shape";
 import { brushedSteelTexture } from "./steel";
 import { Stove } from "./stove";
 import { makePotUniforms } from "./uniforms";
@@ -42,11 +42,9 @@ export interface ViewOptions {
   heightScale: number;
   /** The pot's walls are glass. */
   glass: boolean;
-  /** How the pot is drawn (the simulation is always a box). */
-  potShape: PotShape;
 }
 
-export const DEFAULT_VIEW: ViewOptions = { surface: "fine", paperMode: false, floorColorMap: false, heightScale: 1, glass: false, potShape: "box" };
+export const DEFAULT_VIEW: ViewOptions = { surface: "fine", paperMode: false, floorColorMap: false, heightScale: 1, glass: false };
 
 /** What the page needs from a simulation to draw it. */
 export interface DrawnScene {
@@ -90,6 +88,8 @@ export class ViewRenderer {
   private readonly size = new THREE.Vector2();
   private m: Meshes | null = null;
   private drawn: DrawnScene | null = null;
+  /** The drawn pot's outline: the simulation's shape and container. */
+  private plan: Plan | null = null;
   private options: ViewOptions = { ...DEFAULT_VIEW };
   private view: ViewName = "three-quarter";
   /** Canvas pixels on the right that the panel covers. */
@@ -153,7 +153,8 @@ export class ViewRenderer {
     const c = L.container;
     const s = SETTINGS[this.quality];
     this.drawn = d;
-    const plan = { shape: this.options.potShape, width: c.width, length: c.length };
+    const plan: Plan = { shape: L.shape, width: c.width, length: c.length };
+    this.plan = plan;
     const defines: Record<string, number> = { ...shapeDefines(plan), ...(this.copyDepth ? { COPY_DEPTH: 1 } : {}) };
     const water = new WaterSurface(d.sim, {
       meshStride: s.meshStride,
@@ -222,9 +223,10 @@ export class ViewRenderer {
     this.view = name;
     const spec = VIEWS[name];
     if (!this.drawn) return {};
-    const c = this.drawn.sim.layout.container;
+    const { container: c, shape } = this.drawn.sim.layout;
     this.resize();
-    const target = placeCamera(this.camera, { width: c.width, length: c.length, depth: c.water_depth, round: this.options.potShape === "cylinder" }, spec);
+    const rim = { height: rimHeight(c.water_depth), outside: WALL };
+    const target = placeCamera(this.camera, { width: c.width, length: c.length, depth: c.water_depth, round: shape === "round", rim }, spec);
     this.controls.target.copy(target);
     this.controls.update();
     return { glass: spec.glass };
@@ -237,13 +239,13 @@ export class ViewRenderer {
     this.m?.floor.setBoilingPoint(tBoil);
   }
 
+  /** The shape of the pot drawn now (the simulation's), or null before a scene. */
+  get potShape(): PotShape | null {
+    return this.m ? (this.plan?.shape ?? null) : null;
+  }
+
   apply(o: ViewOptions): void {
-    const rebuild = o.potShape !== this.options.potShape;
     this.options = { ...o };
-    if (rebuild && this.drawn) {
-      this.setScene(this.drawn, false);
-      return;
-    }
     if (!this.m) return;
     this.m.water.setSource(o.surface);
     this.m.pot.setFineSurface(o.surface === "fine");
@@ -316,16 +318,15 @@ export class ViewRenderer {
     return this.m?.bubbles.count ?? 0;
   }
 
-  /** Container coordinates (x, z) [m] of the still water surface under a client pixel, or null. */
+  /** Container coordinates (x, z) [m] of the still water surface under a client pixel (inside the pot), or null. */
   pick(clientX: number, clientY: number): [number, number] | null {
     const rect = this.canvas.getBoundingClientRect();
     this.ndc.set(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
     this.raycaster.setFromCamera(this.ndc, this.camera);
-    if (!this.raycaster.ray.intersectPlane(this.plane, this.hit) || !this.drawn) return null;
-    const c = this.drawn.sim.layout.container;
+    if (!this.raycaster.ray.intersectPlane(this.plane, this.hit) || !this.plan) return null;
     const x = this.hit.x - this.origin.position.x;
     const z = this.hit.z - this.origin.position.z;
-    return x >= 0 && x <= c.width && z >= 0 && z <= c.length ? [x, z] : null;
+    return planContains(this.plan, x, z) ? [x, z] : null;
   }
 
   /** Client pixel of a point in container coordinates (for tests and help). */

@@ -2,18 +2,14 @@
 // of the pot (its inner boundary, and that boundary offset outwards for the
 // wall, rim and base), the sweep that turns a wall profile into a mesh along
 // it, and the shader define that selects the matching trace (shaders/pot.glsl).
-// "box" is the simulation's container; "cylinder" draws a round pot of
-// diameter min(width, length) centred in it (the simulation stays a box).
+// The shape is the simulation's (the layout JSON's `shape`): "round" is a
+// cylinder of diameter width (= length) centred in the square the grids
+// span, "box" the width x length rectangle.
 // Container coordinates [m]: x in [0, width], z in [0, length], floor y = 0.
 import * as THREE from "three";
+import type { PotShape } from "../sim";
 
-export type PotShape = "box" | "cylinder";
-export const POT_SHAPES: readonly PotShape[] = ["box", "cylinder"];
-
-/** A square container is drawn as a round pot (most pots are), any other as the box it is. */
-export function defaultPotShape(width: number, length: number): PotShape {
-  return Math.abs(width - length) <= 0.01 * Math.max(width, length) ? "cylinder" : "box";
-}
+export type { PotShape };
 
 export interface Plan {
   shape: PotShape;
@@ -29,9 +25,15 @@ interface OutlineSample {
   nz: number;
 }
 
-/** Samples per quarter turn of a corner (box) or of the circle (cylinder). */
+/** Samples per quarter turn of a corner (box), and around the circle (round): enough that no facet shows at the rim. */
 const ARC_SAMPLES = 8;
-const CIRCLE_SAMPLES = 96;
+const CIRCLE_SAMPLES = 192;
+
+/** Whether (x, z) [m] is inside the pot's inner boundary in plan view (on it counts as inside), as the core's Outline::contains. */
+export function planContains(p: Plan, x: number, z: number): boolean {
+  if (p.shape === "round") return Math.hypot(x - p.width / 2, z - p.length / 2) <= Math.min(p.width, p.length) / 2;
+  return x >= 0 && x <= p.width && z >= 0 && z <= p.length;
+}
 
 /**
  * The inner boundary as a closed loop of samples, counter-clockwise seen from
@@ -40,7 +42,7 @@ const CIRCLE_SAMPLES = 96;
  */
 function outline(p: Plan): OutlineSample[] {
   const out: OutlineSample[] = [];
-  if (p.shape === "cylinder") {
+  if (p.shape === "round") {
     const r = Math.min(p.width, p.length) / 2;
     for (let i = 0; i < CIRCLE_SAMPLES; i++) {
       const a = (-2 * Math.PI * i) / CIRCLE_SAMPLES;
@@ -66,7 +68,7 @@ function outline(p: Plan): OutlineSample[] {
 
 /** Point on the outline offset by d [m] in the direction (dx, dz) from the centre (handles, labels). */
 export function outlinePoint(p: Plan, dx: number, dz: number, d: number): [number, number] {
-  if (p.shape === "cylinder") {
+  if (p.shape === "round") {
     const r = Math.min(p.width, p.length) / 2 + d;
     const l = Math.hypot(dx, dz) || 1;
     return [p.width / 2 + (r * dx) / l, p.length / 2 + (r * dz) / l];
@@ -79,7 +81,7 @@ export function outlinePoint(p: Plan, dx: number, dz: number, d: number): [numbe
 
 /** Shader defines for the shape (pot.glsl). */
 export function shapeDefines(p: Plan): Record<string, number> {
-  return p.shape === "cylinder" ? { POT_CYLINDER: 1 } : {};
+  return p.shape === "round" ? { POT_ROUND: 1 } : {};
 }
 
 /**

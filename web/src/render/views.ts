@@ -16,6 +16,12 @@ export interface ViewSpec {
   elevation: number;
   /** Fraction of the frame the water should cover. */
   fill: number;
+  /**
+   * The same for a round pot, measured on its rim's outer circle (surface
+   * views) or its water (volume): the whole pot stays in the frame, as a
+   * pot is seen.
+   */
+  roundFill: number;
   /** Height of the point looked at, as a fraction of the water depth. */
   aimAt: number;
   /** Measure the water's surface outline, or the whole water volume (seen through glass). */
@@ -25,28 +31,31 @@ export interface ViewSpec {
 }
 
 export const VIEWS: Record<ViewName, ViewSpec> = {
-  "three-quarter": { azimuth: 30, elevation: 56, fill: 0.54, aimAt: 0.9, measure: "surface", glass: false },
-  top: { azimuth: 0, elevation: 89.6, fill: 0.58, aimAt: 1, measure: "surface", glass: false },
+  "three-quarter": { azimuth: 30, elevation: 56, fill: 0.54, roundFill: 0.36, aimAt: 0.9, measure: "surface", glass: false },
+  top: { azimuth: 0, elevation: 89.6, fill: 0.58, roundFill: 0.38, aimAt: 1, measure: "surface", glass: false },
   // Just below the water line, looking a little down: through the glass, under the surface, and under the pot to the flames.
-  side: { azimuth: 18, elevation: 3, fill: 0.5, aimAt: 0.25, measure: "volume", glass: true },
+  side: { azimuth: 18, elevation: 3, fill: 0.5, roundFill: 0.5, aimAt: 0.25, measure: "volume", glass: true },
 };
 
-/** The water's extent: plan size and depth [m], and whether the pot is drawn round (a circle of diameter min(width, length)). */
+/** The water's extent: plan size and depth [m], whether the pot is round (a circle of diameter min(width, length)), and its rim. */
 export interface WaterBox {
   width: number;
   length: number;
   depth: number;
   round: boolean;
+  /** Height of the rim above the floor, and how far it reaches outside the inner wall [m]. */
+  rim: { height: number; outside: number };
 }
 
 /** Points around a round pot's outline when framing it. */
 const ROUND_OUTLINE_POINTS = 32;
 
-/** The water's surface outline (or its volume's) relative to the container's centre [m]. */
+/** The water's surface outline (or its volume's; a round pot's rim for a surface view) relative to the container's centre [m]. */
 function waterCorners(box: WaterBox, measure: ViewSpec["measure"]): THREE.Vector3[] {
   const pts: THREE.Vector3[] = [];
-  const ys = measure === "surface" ? [box.depth] : [0, box.depth];
-  const r = Math.min(box.width, box.length) / 2;
+  const rim = box.round && measure === "surface";
+  const ys = rim ? [box.rim.height] : measure === "surface" ? [box.depth] : [0, box.depth];
+  const r = Math.min(box.width, box.length) / 2 + (rim ? box.rim.outside : 0);
   for (const y of ys) {
     if (box.round) {
       for (let i = 0; i < ROUND_OUTLINE_POINTS; i++) {
@@ -136,6 +145,7 @@ export function placeCamera(camera: THREE.PerspectiveCamera, box: WaterBox, spec
   const el = THREE.MathUtils.degToRad(spec.elevation);
   const dir = new THREE.Vector3(Math.sin(az) * Math.cos(el), Math.sin(el), Math.cos(az) * Math.cos(el));
   const corners = waterCorners(box, spec.measure);
+  const fill = box.round ? spec.roundFill : spec.fill;
   const size = Math.max(box.width, box.length, box.depth);
   const at = (d: number): number => {
     camera.position.copy(target).addScaledVector(dir, d);
@@ -149,7 +159,7 @@ export function placeCamera(camera: THREE.PerspectiveCamera, box: WaterBox, spec
   let far = 30 * size;
   for (let i = 0; i < 48; i++) {
     const mid = Math.sqrt(near * far);
-    if (at(mid) > spec.fill) near = mid;
+    if (at(mid) > fill) near = mid;
     else far = mid;
   }
   at(far);

@@ -69,7 +69,7 @@ void main() {
   vec3 eye = cameraPosition - potOrigin;
   vec3 c = vSphere.xyz;
   float r = vSphere.w;
-  // A round pot drawn over the box simulation hides the bubbles in the box's corners.
+  // The core keeps every bubble inside the wall; a centre on the far side of it is not drawn.
   if (insideDistance(c.xz) < 0.0) discard;
   vec3 d = normalize(vPos - eye);
   vec3 oc = eye - c;

@@ -3,8 +3,9 @@
 // and the shading of what it hits: brushed steel (or the floor's
 // temperatures), the lamp's light refracted through the surface with its
 // caustics, the walls' shadows. Container coordinates [m]: x in [0, W],
-// z in [0, L], floor y = 0, still water y = h_c. POT_CYLINDER: a round pot
-// of diameter min(W, L) centred in the box instead of the box itself.
+// z in [0, L], floor y = 0, still water y = h_c. POT_ROUND: the round pot,
+// a cylinder of diameter W (= L) centred in the square the grids span;
+// else the W x L box.
 uniform vec3 potSize;          // inner width W, rim height H, inner length L [m]
 uniform float waterLevel;      // h_c [m]
 uniform vec3 potOrigin;        // world position of the container's origin [m]
@@ -31,9 +32,10 @@ const vec3 STEEL_WALL = vec3(0.4, 0.4, 0.41);
 #define SHADOW_SOFT 0.002
 
 // Distance from a point to the pot's inside boundary in plan view [m]
-// (positive inside): soft shadows and the round pot's clip.
+// (positive inside): soft shadows, and the clip of the square surface grid
+// and floor map to a round pot's circle.
 float insideDistance(vec2 xz) {
-#ifdef POT_CYLINDER
+#ifdef POT_ROUND
   vec2 c = 0.5 * potSize.xz;
   return min(c.x, c.y) - length(xz - c);
 #else
@@ -69,7 +71,7 @@ float lampVisible(vec3 p) {
 // the boundary's inward normal there.
 float traceInterior(vec3 p, vec3 d, out vec3 n, out int kind) {
   float ty = d.y < 0.0 ? -p.y / d.y : (d.y > 0.0 ? (potSize.y - p.y) / d.y : 1e9);
-#ifdef POT_CYLINDER
+#ifdef POT_ROUND
   vec2 c = 0.5 * potSize.xz;
   float R = min(c.x, c.y);
   vec2 o = p.xz - c;
@@ -100,8 +102,19 @@ float brushed(vec2 uv) {
   return 0.72 + 0.56 * texture(steelTex, uv / STEEL_TILE).r;
 }
 
-// The floor's temperature at xz as its colour-map colour (heatmap.ts).
+// The floor's temperature at xz as its colour-map colour (heatmap.ts). In a
+// round pot the cells whose centres lie outside the wall are not the pot's
+// (unheated): within a cell of the rim the colour is read a cell's
+// half-diagonal further in, so the map ends at the circle, not in steps.
 vec3 heatColor(vec2 xz) {
+#ifdef POT_ROUND
+  vec2 cell = potSize.xz / vec2(textureSize(floorTemp, 0));
+  vec2 c = 0.5 * potSize.xz;
+  vec2 o = xz - c;
+  float keep = min(c.x, c.y) - 0.71 * max(cell.x, cell.y);
+  float r = length(o);
+  if (r > keep) xz = c + o * (max(keep, 0.0) / r);
+#endif
   float t = texture(floorTemp, xz / potSize.xz).r;
   float k = (t - heatRange.x) / (heatRange.y - heatRange.x);
   return texture(heatRamp, vec2(clamp(k, 0.0, 1.0), 0.5)).rgb;
@@ -119,7 +132,7 @@ vec3 shadeFloor(vec2 xz) {
 
 // Light on an inside wall at p, inward normal n.
 vec3 shadeWall(vec3 p, vec3 n) {
-#ifdef POT_CYLINDER
+#ifdef POT_ROUND
   vec2 o = p.xz - 0.5 * potSize.xz;
   float along = atan(o.y, o.x) * min(potSize.x, potSize.z) * 0.5;
 #else

@@ -70,11 +70,13 @@ void main() {
   // Behind what the scene pass drew (the pot's walls): hidden.
   if (gl_FragCoord.z > texture(sceneDepth, gl_FragCoord.xy / viewport).r) discard;
 #endif
+  // The surface grid spans the container's rectangle: a round pot's water
+  // (and its wireframe) ends at the wall, cut per pixel.
+  vec3 p = vPos;
+  if (insideDistance(p.xz) < 0.0) discard;
 #ifdef WIRE
   fragColor = vec4(toScreen(WIRE_COLOR), 1.0);
 #else
-  vec3 p = vPos;
-  if (insideDistance(p.xz) < 0.0) discard;
   vec3 eye = cameraPosition - potOrigin;
   vec3 v = normalize(eye - p);
 #ifdef COARSE

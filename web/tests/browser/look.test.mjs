@@ -1,5 +1,6 @@
-// What the viewer shows and how it frames it (harness.mjs): a square pot is
-// drawn round, the water fills the frame, named views work, the paper's wireframe is a grid and not a
+// What the viewer shows and how it frames it (harness.mjs): the pot drawn is
+// the simulation's (a round pot round, its water cut at the wall; a box a
+// box), the pot fills the frame, named views work, the paper's wireframe is a grid and not a
 // solid square, lowering the bubble cap hides no live bubble, the floor's
 // colour map has a legend, the page says it renders in software, the help
 // line stays clear of the panel, sliders act while dragged, the scene's
@@ -20,43 +21,89 @@ async function waterCorners(page) {
   });
 }
 
-/** The drawn water surface's outline in client pixels: the box's corners, or a round pot's circle. */
-async function waterOutline(page) {
-  return page.evaluate(() => {
+/**
+ * The water surface's outline in client pixels: the box's corners, or a
+ * round pot's circle; rim: a round pot's rim instead (its outer edge, at its
+ * height).
+ */
+async function waterOutline(page, rim = false) {
+  return page.evaluate((rim) => {
     const c = window.boil.container();
-    if (window.boil.viewOptions().potShape === "box") {
+    const pot = window.boil.pot();
+    if (pot.simulated === "box") {
       return [[0, 0], [c.width, 0], [c.width, c.length], [0, c.length]].map(([x, z]) => window.boil.project(x, c.water_depth, z));
     }
-    const r = Math.min(c.width, c.length) / 2;
+    const r = Math.min(c.width, c.length) / 2 + (rim ? pot.rim.outside : 0);
+    const y = rim ? pot.rim.height : c.water_depth;
     return Array.from({ length: 64 }, (_, i) => {
       const a = (2 * Math.PI * i) / 64;
-      return window.boil.project(c.width / 2 + r * Math.cos(a), c.water_depth, c.length / 2 + r * Math.sin(a));
+      return window.boil.project(c.width / 2 + r * Math.cos(a), y, c.length / 2 + r * Math.sin(a));
     });
-  });
+  }, rim);
 }
 
-test("the default scene's square pot is drawn round, and a rectangular container as its box", async () => {
+/** Share of the frame the outline covers. */
+function frameShare(outline, viewport) {
+  return clippedArea(outline, viewport.width, viewport.height) / (viewport.width * viewport.height);
+}
+
+/** Share of the pixels lit in the paper's wireframe (brighter than its dark background) in a square of side 2h around a client pixel. */
+async function wireLitAround(page, [x, y], h) {
+  return litShare(await pixels(page, x - h, y - h, 2 * h, 2 * h));
+}
+
+test("a round pot is drawn round, its water cut at the wall; the paper's box is drawn a box", async () => {
   const page = await open(FAST);
-  assert.equal(await page.evaluate(() => window.boil.viewOptions().potShape), "cylinder");
-  assert.equal(await page.getAttribute("#viewbar-round", "aria-pressed"), "true");
+  assert.deepEqual(await page.evaluate(() => window.boil.pot().simulated), "round");
+  assert.equal(await page.evaluate(() => window.boil.pot().drawn), "round");
+  assert.equal(await page.locator("#viewbar-round").count(), 0, "no button draws another pot than the simulation's");
+  // From above in the paper's wireframe: in the square's corner, outside the circle, no water is drawn; inside, it is.
+  const near = (x, z) => page.evaluate(([x, z]) => window.boil.project(x, window.boil.container().water_depth, z), [x, z]);
+  const corner = (s) => page.evaluate((s) => {
+    const c = window.boil.container();
+    return [s * c.width, s * c.length];
+  }, s);
+  await page.evaluate(() => { window.boil.view("top"); window.boil.setView({ paperMode: true }); window.boil.render(); });
+  await page.screenshot({ path: join(shots, "round-top-wire.png") });
+  const [cx, cz] = await corner(0.08);
+  const outside = await wireLitAround(page, await near(cx, cz), 12);
+  const [ix, iz] = await corner(0.3);
+  const inside = await wireLitAround(page, await near(ix, iz), 12);
+  assert.equal(outside, 0, "nothing drawn in the square's corner outside a round pot");
+  assert.ok(inside > 0.05, `the wireframe is drawn inside the circle (${(100 * inside).toFixed(1)} % lit)`);
   await page.close();
-  const griddle = await open("?test=1&quality=fast&scene=griddle");
-  const c = await griddle.evaluate(() => window.boil.container());
-  assert.notEqual(c.width, c.length, "the griddle is not square");
-  assert.equal(await griddle.evaluate(() => window.boil.viewOptions().potShape), "box");
-  await griddle.close();
+
+  const paper = await open("?test=1&quality=fast&scene=paper");
+  assert.deepEqual(await paper.evaluate(() => window.boil.pot()).then((p) => [p.simulated, p.drawn]), ["box", "box"]);
+  await paper.evaluate(() => { window.boil.view("top"); window.boil.setView({ paperMode: true }); window.boil.render(); });
+  await paper.screenshot({ path: join(shots, "box-top-wire.png") });
+  const c = await paper.evaluate(() => window.boil.container());
+  const p = await paper.evaluate(([x, z, y]) => window.boil.project(x, y, z), [0.08 * c.width, 0.08 * c.length, c.water_depth]);
+  const box = await wireLitAround(paper, p, 12);
+  assert.ok(box > 0.05, `the box's water reaches its corner (${(100 * box).toFixed(1)} % lit)`);
+  await paper.close();
 });
 
 for (const viewport of [VIEWPORT, { width: 1280, height: 720 }, { width: 700, height: 900 }]) {
-  test(`the default view's water covers at least half of a ${viewport.width}x${viewport.height} frame`, async () => {
+  test(`the default view shows the whole round pot, filling a ${viewport.width}x${viewport.height} frame`, async () => {
     const page = await open(FAST, viewport);
-    const share = clippedArea(await waterOutline(page), viewport.width, viewport.height) / (viewport.width * viewport.height);
-    assert.ok(share >= 0.5, `the water's projected outline covers ${(100 * share).toFixed(1)} % of the frame`);
+    const rim = await waterOutline(page, true);
+    const out = rim.filter(([x, y]) => x < 0 || x > viewport.width || y < 0 || y > viewport.height);
+    assert.deepEqual(out, [], "the rim is in the frame");
+    const share = frameShare(rim, viewport);
+    assert.ok(share >= 0.3, `the pot's rim outline covers ${(100 * share).toFixed(1)} % of the frame`);
     await page.evaluate(() => { window.boil.step(120); window.boil.render(); });
     await page.screenshot({ path: join(shots, `framing-${viewport.width}x${viewport.height}.png`) });
     await page.close();
   });
 }
+
+test("the default view's water covers at least half of the frame in a box", async () => {
+  const page = await open("?test=1&quality=fast&scene=griddle");
+  const share = frameShare(await waterOutline(page), VIEWPORT);
+  assert.ok(share >= 0.5, `the water's projected outline covers ${(100 * share).toFixed(1)} % of the frame`);
+  await page.close();
+});
 
 test("named views: top and side (glass walls) draw, reset returns to the default", async () => {
   const page = await open(FAST);
