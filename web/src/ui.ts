@@ -113,6 +113,7 @@ export class Panel {
       if (plan && this.app.scene.shape === "round") {
         this.app.scene.container.width = v;
         this.app.scene.container.length = v;
+        this.rebind();
       } else setParam(this.app.scene, p.key, v);
     };
     const c = addParam(

@@ -214,7 +214,8 @@ mod tests {
     #[test]
     fn the_layout_says_the_pots_shape() {
         let shape = |toml: &str| {
-            let layout: serde_json::Value = serde_json::from_str(&WasmSim::from_toml(toml).unwrap().layout_json()).unwrap();
+            let layout: serde_json::Value =
+                serde_json::from_str(&WasmSim::from_toml(toml).unwrap().layout_json()).unwrap();
             layout["shape"].as_str().unwrap().to_string()
         };
         assert_eq!(shape(""), "round", "the default pot is round");

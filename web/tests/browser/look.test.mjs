@@ -71,6 +71,12 @@ test("a round pot is drawn round, its water cut at the wall; the paper's box is 
   const inside = await wireLitAround(page, await near(ix, iz), 12);
   assert.equal(outside, 0, "nothing drawn in the square's corner outside a round pot");
   assert.ok(inside > 0.05, `the wireframe is drawn inside the circle (${(100 * inside).toFixed(1)} % lit)`);
+  // The panel's shape choice restarts the simulation with the other pot, and that pot is drawn.
+  await page.locator(".lil-title", { hasText: /^Scene$/ }).click();
+  await page.locator(".lil-controller", { has: page.locator(".lil-name", { hasText: "pot shape" }) }).locator("select").selectOption("box");
+  assert.deepEqual(await page.evaluate(() => window.boil.pot()).then((p) => [p.simulated, p.drawn]), ["box", "box"]);
+  await page.evaluate(() => window.boil.render());
+  assert.ok((await wireLitAround(page, await near(cx, cz), 12)) > 0.05, "the box's water reaches the corner");
   await page.close();
 
   const paper = await open("?test=1&quality=fast&scene=paper");

@@ -66,7 +66,7 @@ test("with the heat at zero no new bubbles are generated", async () => {
 
 test("a click on the water drops a pebble that launches a wave", async () => {
   // A wave particle is the paper's model's (the calibrated one digs a cavity in its modal surface).
-  const page = await open(`?test=1&quality=fast&toml=${encodeURIComponent("model = \"paper\"\n[[heat_sources]]\nshape = \"disk\"\ncenter = [0.12, 0.12]\nradius = 0.05\npower = 0.0\n")}`);
+  const page = await open(`?test=1&quality=fast&toml=${encodeURIComponent("model = \"paper\"\nshape = \"box\"\n[[heat_sources]]\nshape = \"disk\"\ncenter = [0.12, 0.12]\nradius = 0.05\npower = 0.0\n")}`);
   const c = await page.evaluate(() => window.boil.container());
   const before = await page.evaluate(() => window.boil.stats());
   assert.equal(before.waves, 0);
