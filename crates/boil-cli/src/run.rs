@@ -24,8 +24,12 @@ const STATS: &str = "stats.jsonl";
 /// The scene, every key.
 const SCENE: &str = "scene.toml";
 /// The per-frame data files, `{frame:06}` standing for the frame number.
-const FRAME_FILES: [&str; 3] =
-    ["frames/surface_{frame:06}.npy", "frames/floor_{frame:06}.npy", "frames/bubbles_{frame:06}.npy"];
+const FRAME_FILES: [&str; 4] = [
+    "frames/surface_{frame:06}.npy",
+    "frames/floor_{frame:06}.npy",
+    "frames/bubbles_{frame:06}.npy",
+    "frames/spray_{frame:06}.npy",
+];
 
 /// Layout of one record of `bubbles_NNNNNN.npy`, 29 bytes, packed.
 const BUBBLE_FIELDS: &[Field] = &[
@@ -39,6 +43,19 @@ const BUBBLE_FIELDS: &[Field] = &[
     Field { name: "phase", dtype: "|u1" },
 ];
 const BUBBLE_RECORD: usize = 29;
+
+/// Layout of one record of `spray_NNNNNN.npy`, 32 bytes, packed.
+const SPRAY_FIELDS: &[Field] = &[
+    Field { name: "id", dtype: "<u4" },
+    Field { name: "x", dtype: "<f4" },
+    Field { name: "y", dtype: "<f4" },
+    Field { name: "z", dtype: "<f4" },
+    Field { name: "vx", dtype: "<f4" },
+    Field { name: "vy", dtype: "<f4" },
+    Field { name: "vz", dtype: "<f4" },
+    Field { name: "radius", dtype: "<f4" },
+];
+const SPRAY_RECORD: usize = 32;
 
 /// Runs the command.
 pub fn run(args: &RunArgs) -> Result<()> {
@@ -85,7 +102,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
 }
 
 fn write_frame(out: &Path, k: usize, sim: &Simulation, buf: &mut Vec<u8>) -> Result<()> {
-    let [surface, floor, bubbles] = FRAME_FILES.map(|p| out.join(out_dir::frame_file(p, k)));
+    let [surface, floor, bubbles, spray] = FRAME_FILES.map(|p| out.join(out_dir::frame_file(p, k)));
     let s = sim.fine_surface();
     let surface_npy = npy::f32_array(&[s.nz, s.nx], s.heights);
     let f = sim.floor();
@@ -103,7 +120,21 @@ fn write_frame(out: &Path, k: usize, sim: &Simulation, buf: &mut Vec<u8>) -> Res
     }
     debug_assert_eq!(buf.len(), b.len() * BUBBLE_RECORD);
     let bubbles_npy = npy::records(BUBBLE_FIELDS, b.len(), buf);
-    for (path, bytes) in [(&surface, &surface_npy), (&floor, &floor_npy), (&bubbles, &bubbles_npy)] {
+    buf.clear();
+    let drops = sim.spray().map_or(0, |d| d.len());
+    if let Some(d) = sim.spray() {
+        for i in 0..d.len() {
+            buf.extend_from_slice(&d.id[i].to_le_bytes());
+            for v in [d.x[i], d.y[i], d.z[i], d.vx[i], d.vy[i], d.vz[i], d.radius[i]] {
+                buf.extend_from_slice(&v.to_le_bytes());
+            }
+        }
+    }
+    debug_assert_eq!(buf.len(), drops * SPRAY_RECORD);
+    let spray_npy = npy::records(SPRAY_FIELDS, drops, buf);
+    for (path, bytes) in
+        [(&surface, &surface_npy), (&floor, &floor_npy), (&bubbles, &bubbles_npy), (&spray, &spray_npy)]
+    {
         output::write_atomic(path, bytes)?;
     }
     Ok(())

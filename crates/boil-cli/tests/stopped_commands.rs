@@ -260,7 +260,7 @@ fn kill_9_of_run_leaves_whole_files_and_force_replaces_them() {
     let frames = out.join("frames");
     let start = Instant::now();
     let count = || std::fs::read_dir(&frames).map(|d| d.flatten().count()).unwrap_or(0);
-    while count() < 12 {
+    while count() < 16 {
         assert!(child.child().try_wait().unwrap().is_none(), "the run ended before it was killed");
         assert!(start.elapsed() < LIMIT, "the run wrote no frames within {LIMIT:?}");
         std::thread::sleep(POLL);
@@ -276,11 +276,17 @@ fn kill_9_of_run_leaves_whole_files_and_force_replaces_them() {
             continue;
         }
         let bytes = std::fs::read(entry.path()).unwrap();
-        let record = if name.starts_with("bubbles_") { 29 } else { 4 };
+        let record = if name.starts_with("bubbles_") {
+            29
+        } else if name.starts_with("spray_") {
+            32
+        } else {
+            4
+        };
         assert_eq!(bytes.len(), npy_promised_len(&bytes, record), "{name} is whole");
         whole += 1;
     }
-    assert!(whole >= 9, "{whole} whole frame files");
+    assert!(whole >= 12, "{whole} whole frame files");
     let again = boil(&["run", "--seconds", "1", "--fps", "2", "--out", o]);
     assert!(String::from_utf8_lossy(&again.stderr).contains("--force"), "a killed run is still a run");
 
@@ -293,7 +299,7 @@ fn kill_9_of_run_leaves_whole_files_and_force_replaces_them() {
         .map(|e| e.file_name().to_string_lossy().into_owned())
         .collect();
     names.sort();
-    assert_eq!(names.len(), 6, "2 frames of 3 files, nothing of the killed run: {names:?}");
+    assert_eq!(names.len(), 8, "2 frames of 4 files, nothing of the killed run: {names:?}");
     assert!(!std::fs::read_dir(&out)
         .unwrap()
         .flatten()

@@ -239,6 +239,11 @@ impl Simulation {
         self.time
     }
 
+    /// The spray droplets in the air (calibrated model; None in the paper's).
+    pub fn spray(&self) -> Option<&crate::calibrated::spray::Spray> {
+        self.calibrated.as_deref().map(|c| &c.spray)
+    }
+
     /// The calibrated model's state: the water's temperatures, the sites,
     /// the energy books (None when the scene runs the paper's model).
     pub fn calibrated(&self) -> Option<&Calibrated> {
@@ -555,11 +560,16 @@ impl Simulation {
         let h_c = self.scene.container.water_depth;
         let (cavity, renewal) = (self.scene.surface.cavity, self.scene.surface.renewal);
         let mut popped_quanta = 0u64;
+        let step = self.totals.steps;
         let (popped, free) = self.bubbles.pop(h_c, |b, i| {
             popped_quanta += b.size[i] as u64;
-            // Each pop digs its cavity into the surface's waves.
+            // Each pop digs its cavity into the surface's waves and throws
+            // its spray.
             cal.pop(b.x[i], b.z[i], b.radius[i], cavity, renewal);
+            let level = h_c + cal.level.swell as f32;
+            cal.spray.burst(b.x[i], level, b.z[i], b.radius[i], b.id[i], step, dt);
         });
+        cal.spray_phase(dt, h_c, &self.scene.outline(), cavity);
         st.popped = popped;
         self.totals.waves_launched += popped as u64;
         self.bubbles.compact();

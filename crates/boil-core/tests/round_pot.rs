@@ -6,7 +6,7 @@ use boil_core::calibrated::ripples::Ripples;
 use boil_core::physics::capillary::WaveMedium;
 use boil_core::physics::water::Liquid;
 use boil_core::scene::{Outline, PotShape};
-use boil_core::{Scene, Simulation};
+use boil_core::Simulation;
 
 const R: f32 = 0.12;
 

@@ -103,6 +103,8 @@ export interface SceneJson {
     cavity: number;
     /** Surface each pop renews, in its mouths π r² (calibrated model): the waves there are lost; 0 keeps only viscous damping. [× π r²] Allowed [0, 100], default 1. */
     renewal: number;
+    /** Most spray droplets in the air at once (calibrated model); 0 throws none. [droplets] Allowed [0, 1000000], default 20000. */
+    spray: number;
     /** A rising bubble starts to lift the surface once it is this close below it. [m] Allowed [0, 100], default 0.012. */
     th: number;
     /** Height of the bump a bubble raises at the surface, in bubble radii. [radii] Allowed [0, 10], default 0.6. */
@@ -191,6 +193,7 @@ export type ParamKey =
   | "surface.wave_nodes"
   | "surface.cavity"
   | "surface.renewal"
+  | "surface.spray"
   | "surface.th"
   | "surface.bump_height"
   | "surface.bump_radius"

@@ -145,6 +145,8 @@ def open_cache(path=None):
             _assign(obj, water)
         elif obj.name.startswith("Bubbles"):
             _assign(obj, air)
+        elif obj.name.startswith("Spray"):
+            _assign(obj, water)
     box = _water_box(scene)
     _pot(scene, box)
     _camera_and_light(scene, box)

@@ -2,7 +2,8 @@
 //! `points`, `normals`, `velocities` and `extent` are time-sampled (the
 //! topology is fixed) and a Points prim whose `points`, `widths`
 //! (diameters), `ids`, `primvars:phase`, `velocities` and `extent` are
-//! time-sampled. Time code k is frame k; `timeCodesPerSecond` is the frame
+//! time-sampled, and a Points prim `Spray` of the droplets in the air
+//! (`points`, `widths`, `ids`, `velocities`, `extent`). Time code k is frame k; `timeCodesPerSecond` is the frame
 //! rate. Velocities are what renderers blur motion with: the bubbles' own,
 //! and for the surface the backward difference of its points over the
 //! frame interval (zero at the first frame).
@@ -20,7 +21,7 @@ use std::path::{Path, PathBuf};
 
 /// The time-sampled attributes, in file order: (prim, declaration, part
 /// file name).
-const ATTRS: [(&str, &str, &str); 10] = [
+const ATTRS: [(&str, &str, &str); 15] = [
     ("mesh", "point3f[] points", "mesh_points"),
     ("mesh", "normal3f[] normals", "mesh_normals"),
     ("mesh", "vector3f[] velocities", "mesh_velocities"),
@@ -31,9 +32,16 @@ const ATTRS: [(&str, &str, &str); 10] = [
     ("points", "int[] primvars:phase", "bubble_phase"),
     ("points", "vector3f[] velocities", "bubble_velocities"),
     ("points", "float3[] extent", "bubble_extent"),
+    ("spray", "point3f[] points", "spray_points"),
+    ("spray", "float[] widths", "spray_widths"),
+    ("spray", "int64[] ids", "spray_ids"),
+    ("spray", "vector3f[] velocities", "spray_velocities"),
+    ("spray", "float3[] extent", "spray_extent"),
 ];
 /// The first of the Points prim's attributes in [`ATTRS`].
 const FIRST_POINTS_ATTR: usize = 4;
+/// The first of the Spray prim's attributes in [`ATTRS`].
+const FIRST_SPRAY_ATTR: usize = 10;
 
 /// Streams frames into part files, then assembles the layer.
 pub struct UsdaWriter {
@@ -88,6 +96,11 @@ impl UsdaWriter {
             list(b.iter().map(|b| b.phase)),
             tuples(b.iter().map(|b| &b.v[..])),
             extent(bubble_box),
+            tuples(s.spray.iter().map(|d| &d.p[..])),
+            list(s.spray.iter().map(|d| 2.0 * d.radius)),
+            list(s.spray.iter().map(|d| d.id)),
+            tuples(s.spray.iter().map(|d| &d.v[..])),
+            extent(bounds(s.spray.iter().map(|d| (d.p, d.radius)))),
         ];
         // Keep this frame's points for the next one's velocities, reusing
         // the buffer rather than allocating one a frame.
@@ -149,7 +162,12 @@ impl UsdaWriter {
         writeln!(out, "    }}\n\n    def Points \"Bubbles\"\n    {{")?;
         writeln!(out, "        float[] widths (\n            interpolation = \"vertex\"\n        )")?;
         writeln!(out, "        int[] primvars:phase (\n            interpolation = \"vertex\"\n        )")?;
-        for i in FIRST_POINTS_ATTR..ATTRS.len() {
+        for i in FIRST_POINTS_ATTR..FIRST_SPRAY_ATTR {
+            self.samples(out, i)?;
+        }
+        writeln!(out, "    }}\n\n    def Points \"Spray\"\n    {{")?;
+        writeln!(out, "        float[] widths (\n            interpolation = \"vertex\"\n        )")?;
+        for i in FIRST_SPRAY_ATTR..ATTRS.len() {
             self.samples(out, i)?;
         }
         writeln!(out, "    }}\n}}")

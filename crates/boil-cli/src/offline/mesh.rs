@@ -189,6 +189,7 @@ pub(crate) mod tests {
             heights: (0..n).map(|i| i as f32 * 1e-4).collect(),
             normals: [0.0, 1.0, 0.0].repeat(n),
             bubbles: Vec::new(),
+            spray: Vec::new(),
         }
     }
 

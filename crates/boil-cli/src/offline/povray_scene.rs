@@ -127,6 +127,7 @@ mod tests {
             heights: vec![0.0; 16],
             normals: vec![0.0; 48],
             bubbles: Vec::new(),
+            spray: Vec::new(),
         };
         let img = heightfield::encode(&snap).unwrap();
         let empty = frame_sdl(&snap, "f.png", &img);

@@ -23,6 +23,19 @@ pub struct BubbleRec {
     pub id: u32,
 }
 
+/// One spray droplet in a snapshot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DropRec {
+    /// Centre \[m\].
+    pub p: [f32; 3],
+    /// Velocity \[m/s\].
+    pub v: [f32; 3],
+    /// Radius \[m\].
+    pub radius: f32,
+    /// Stable identity.
+    pub id: u32,
+}
+
 /// The state of the simulation at one output frame.
 #[derive(Clone, Debug)]
 pub struct Snapshot {
@@ -51,6 +64,8 @@ pub struct Snapshot {
     /// Live bubbles, sorted by id so that files do not depend on storage
     /// order.
     pub bubbles: Vec<BubbleRec>,
+    /// Spray droplets in the air, in the order thrown (by id).
+    pub spray: Vec<DropRec>,
 }
 
 impl Snapshot {
@@ -70,6 +85,19 @@ impl Snapshot {
             })
             .collect();
         bubbles.sort_by_key(|r| r.id);
+        let spray = sim
+            .spray()
+            .map(|d| {
+                (0..d.len())
+                    .map(|i| DropRec {
+                        p: [d.x[i], d.y[i], d.z[i]],
+                        v: [d.vx[i], d.vy[i], d.vz[i]],
+                        radius: d.radius[i],
+                        id: d.id[i],
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
         let mut normals = s.normals.map(|n| n.to_vec()).unwrap_or_default();
         fix_normals(&mut normals, s.nx * s.nz);
         Snapshot {
@@ -84,6 +112,7 @@ impl Snapshot {
             heights: s.heights.to_vec(),
             normals,
             bubbles,
+            spray,
         }
     }
 

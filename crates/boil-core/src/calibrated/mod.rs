@@ -17,6 +17,7 @@
 //!   by mode, fed by the pops' cavities;
 //! - [`level`]: the slow level under the ripples, the vapour's swell and
 //!   the plume's dome;
+//! - [`spray`]: the jet and film drops bursts throw, in flight;
 //! - this file: the set-up from the scene, the order of the phases and the
 //!   energy books.
 //!
@@ -33,6 +34,7 @@ pub mod liquid;
 pub mod pot;
 pub mod ripples;
 pub mod sites;
+pub mod spray;
 pub mod vapour;
 
 use crate::model::bubbles::{Bubbles, Motion};
@@ -50,6 +52,7 @@ use liquid::{LiquidGrid, Losses};
 use pot::{FloorHeat, PotFloor};
 use ripples::Ripples;
 use sites::{SiteParams, SiteStep, Sites};
+use spray::{Landing, Spray};
 use vapour::{Exchange, FreeBubbles, Water};
 
 /// Vapour mass of one quantum \[kg\]: a 2.3 mm bubble at 1 atm holds about
@@ -141,6 +144,9 @@ pub struct Calibrated {
     pub ripples: Ripples,
     /// The water's level: the vapour's swell and the plume's dome.
     pub level: Level,
+    /// Droplets thrown by bursts, in flight.
+    pub spray: Spray,
+    landings: Vec<Landing>,
     /// Saturated liquid at the surface's saturation temperature.
     pub liquid_sat: Liquid,
     /// Saturated vapour at the surface's pressure.
@@ -259,6 +265,8 @@ impl Calibrated {
         let mut cal = Calibrated {
             ripples,
             level: Level::new(&outline, depth),
+            spray: Spray::new(scene.surface.spray, &liquid_sat, &vapour_surface, scene.seed),
+            landings: Vec::new(),
             liquid,
             floor: floor_heat,
             sites,
@@ -306,6 +314,17 @@ impl Calibrated {
         let volume = cavity * (4.0 / 3.0) * core::f32::consts::PI * r * r * r;
         self.ripples.dig(x, z, volume, r);
         self.ripples.renew(renewal as f64 * PI * r as f64 * r as f64);
+    }
+
+    /// The spray's step of `dt` \[s\]: droplets fly, and each one that
+    /// lands digs `cavity` times its volume into the surface.
+    pub fn spray_phase(&mut self, dt: f32, h_c: f32, outline: &crate::scene::Outline, cavity: f32) {
+        let level = h_c + self.level.swell as f32;
+        self.spray.step(dt, level, outline, &mut self.landings);
+        for l in &self.landings {
+            let volume = cavity * (4.0 / 3.0) * core::f32::consts::PI * l.radius * l.radius * l.radius;
+            self.ripples.dig(l.x, l.z, volume, l.radius);
+        }
     }
 
     /// Saturation temperature at the surface \[°C\].

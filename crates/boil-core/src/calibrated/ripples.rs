@@ -189,7 +189,7 @@ impl Ripples {
 
     /// Whether node `i` (at `iz * nx + ix`) holds water.
     pub fn is_wet(&self, i: usize) -> bool {
-        self.wall.as_ref().map_or(true, |w| w[i])
+        self.wall.as_ref().is_none_or(|w| w[i])
     }
 
     /// The water the waves run on.

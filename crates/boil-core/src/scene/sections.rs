@@ -352,6 +352,16 @@ scene_params! {
             min: 0.0,
             max: 100.0,
         },
+        /// Most spray droplets in the air at once (calibrated model); 0 throws none.
+        /// Bursting bubbles throw jet drops (radius under the capillary length) or
+        /// film drops (above it); see docs/model.md#spray.
+        spray: u32 {
+            label: "spray droplets in the air, most",
+            unit: "droplets",
+            default: 20_000,
+            min: 0,
+            max: 1_000_000,
+        },
         /// A rising bubble starts to lift the surface once it is this close below it.
         /// The paper's threshold depth th.
         th: f32 {
