@@ -3,18 +3,26 @@
 // included by boil_scene.inc after it declares:
 //   Boil_W, Boil_L      inner extent of the pot along x and z [m]
 //   Boil_Depth          still water depth h_c [m]
+//   Boil_Round          0 a square pot on W x L, 1 a round one of diameter
+//                       min(W, L) centred there
+//   Boil_Wall, Boil_Rim wall thickness, wall height above the water [m]
+//   Boil_Gap            height of the pot's base above the hob [m]
 //   Boil_Quality        0 draft, 1 final, 2 final with radiosity
-//   Boil_Heat_Region    the heat sources' footprint on the floor (an object
-//                       spanning y in [-1, 1])
+//   Boil_Burners()      a macro placing a Boil_Burner per heat source
+//   the shot: Boil_Cam_Location, Boil_Cam_Look_At, Boil_Cam_Fov (vertical,
+//   degrees), Boil_Lights(), Boil_Room (0 kitchen, 1 plain) and
+//   Boil_Room_Color, Boil_Fade_Distance and Boil_Fade_Color (the water's
+//   absorption), Boil_Steel_Color, Boil_Steel_Roughness
 // Units are metres, y up, the pot's inner floor is y = 0 and its inner walls
-// are x = 0, x = Boil_W, z = 0, z = Boil_L. The camera looks from -z.
+// are x = 0, x = Boil_W, z = 0, z = Boil_L.
 
 // ---- Named constants -------------------------------------------------------
-#declare Boil_Wall = 0.004;                    // pot wall and floor thickness
-#declare Boil_Rim = 0.3 * Boil_Depth + 0.012;  // pot wall above the water
 #declare Boil_Pot_H = Boil_Depth + Boil_Rim;   // inner height of the pot
 #declare Boil_Size = max(Boil_W, Boil_L);
-#declare Boil_Centre = <Boil_W / 2, Boil_Depth * 0.6, Boil_L / 2>;
+#declare Boil_Centre = <Boil_W / 2, 0, Boil_L / 2>;
+// A round pot is the circle of diameter min(W, L) centred on the plan.
+#declare Boil_R = min(Boil_W, Boil_L) / 2;
+#declare Boil_Stove_Top = -Boil_Wall - Boil_Gap;
 #declare IOR_Water = 1.33;
 #declare IOR_Air = 1.0;
 
@@ -36,119 +44,257 @@ global_settings {
   #end
 }
 
-// ---- Camera: three-quarter view from the front, above the rim -------------
+// ---- Camera (placed by boil from the shot: see boil_scene.inc) -------------
 camera {
   perspective
-  location Boil_Centre + <-0.45 * Boil_Size, 2.05 * Boil_Size, -2.1 * Boil_Size>
-  look_at Boil_Centre + <0, -0.1 * Boil_Pot_H, 0.03 * Boil_Size>
+  location Boil_Cam_Location
+  look_at Boil_Cam_Look_At
   right x * image_width / image_height
-  angle 40
+  up y
+  angle 2 * degrees(atan(tan(radians(Boil_Cam_Fov / 2)) * image_width / image_height))
 }
 
-// ---- Light and environment -------------------------------------------------
-// A warm key light above and to the left, a faint fill from behind the
-// camera, and a sky that reads as a kitchen: darker below, bright above,
-// with a soft window panel that only reflections see.
-light_source {
-  Boil_Centre + <-1.2 * Boil_Size, 3.5 * Boil_Size, -0.8 * Boil_Size>
-  color rgb <1.0, 0.96, 0.9> * 1.1
-}
-light_source {
-  Boil_Centre + <1.5 * Boil_Size, 1.2 * Boil_Size, -2.5 * Boil_Size>
-  color rgb <0.75, 0.82, 0.95> * 0.35
-  shadowless
-}
-sky_sphere {
-  pigment {
-    gradient y
-    color_map {
-      [0.00 color rgb <0.16, 0.15, 0.14>]
-      [0.50 color rgb <0.45, 0.44, 0.42>]
-      [0.65 color rgb <0.78, 0.80, 0.83>]
-      [1.00 color rgb <0.95, 0.97, 1.00>]
+// ---- Lights and environment -----------------------------------------------
+Boil_Lights()
+#if (Boil_Room = 0)
+  // A kitchen: darker below, bright above, with a soft window panel that
+  // only reflections see.
+  sky_sphere {
+    pigment {
+      gradient y
+      color_map {
+        [0.00 color rgb <0.16, 0.15, 0.14>]
+        [0.50 color rgb <0.45, 0.44, 0.42>]
+        [0.65 color rgb <0.78, 0.80, 0.83>]
+        [1.00 color rgb <0.95, 0.97, 1.00>]
+      }
+      scale 2
+      translate -1
     }
-    scale 2
-    translate -1
   }
-}
-box {
-  <-0.5, 0, -0.02>, <0.5, 0.7, 0.02>
-  scale Boil_Size * 1.6
-  rotate x * -35
-  translate Boil_Centre + <0.25 * Boil_Size, 1.9 * Boil_Size, 2.3 * Boil_Size>
-  texture { pigment { color rgb 1 } finish { emission 1.6 diffuse 0 } }
-  no_image
-  no_shadow
-}
-
-// ---- Stove: dark glass-ceramic top and the glowing heat region ------------
-#declare Boil_Stove_Top = -Boil_Wall - 0.002;
-box {
-  <-3 * Boil_Size, Boil_Stove_Top - 0.02, -3 * Boil_Size>,
-  <4 * Boil_Size, Boil_Stove_Top, 4 * Boil_Size>
-  texture {
-    pigment { color rgb <0.025, 0.025, 0.03> }
-    finish { specular 0.4 roughness 0.01 reflection { 0.04, 0.2 fresnel on } }
+  box {
+    <-0.5, 0, -0.02>, <0.5, 0.7, 0.02>
+    scale Boil_Size * 1.6
+    rotate x * -35
+    translate Boil_Centre + <0.25 * Boil_Size, 1.9 * Boil_Size, 2.3 * Boil_Size>
+    texture { pigment { color rgb 1 } finish { emission 1.6 diffuse 0 } }
+    no_image
+    no_shadow
   }
-  interior { ior 1.5 }
-}
-// The burner seen around and under the pot: a faint orange glow.
-intersection {
-  object { Boil_Heat_Region }
-  plane { y, Boil_Stove_Top + 0.0005 }
-  plane { -y, -(Boil_Stove_Top - 0.001) }
-  texture { pigment { color rgb <1.0, 0.28, 0.05> } finish { emission 0.55 diffuse 0.2 } }
-  no_shadow
-}
+#else
+  background { color rgb Boil_Room_Color }
+  sky_sphere { pigment { color rgb Boil_Room_Color } }
+#end
 
-// ---- Pot: brushed stainless steel -----------------------------------------
+// ---- Steel ------------------------------------------------------------------
 // Brushing is a low-contrast streak pigment, not a bump map: fine bumps make
 // adaptive anti-aliasing supersample every pixel of metal.
+#declare Boil_Steel_Finish = finish {
+  ambient 0 diffuse 0.55
+  specular 0.35 roughness Boil_Steel_Roughness metallic
+  reflection { 0.12, 0.25 metallic }
+  conserve_energy
+}
 #declare Boil_Steel = texture {
   pigment {
     gradient x
     turbulence 0.15
     color_map {
-      [0.0 color rgb <0.60, 0.61, 0.63>]
-      [0.5 color rgb <0.66, 0.67, 0.69>]
-      [1.0 color rgb <0.60, 0.61, 0.63>]
+      [0.0 color rgb Boil_Steel_Color * 0.95]
+      [0.5 color rgb Boil_Steel_Color * 1.04]
+      [1.0 color rgb Boil_Steel_Color * 0.95]
     }
     scale 0.03
   }
-  finish {
-    ambient 0 diffuse 0.55
-    specular 0.35 roughness 0.06 metallic
-    reflection { 0.12, 0.25 metallic }
-    conserve_energy
-  }
+  finish { Boil_Steel_Finish }
 }
 // Inside the pot the steel is not a mirror: reflected rays under water would
 // go through the surface and every bubble again, for about twice the render
 // time and no visible gain.
 #declare Boil_Steel_Inside = texture {
   Boil_Steel
-  finish { ambient 0 diffuse 0.6 specular 0.35 roughness 0.06 metallic reflection 0 }
+  finish { ambient 0 diffuse 0.6 specular 0.35 roughness Boil_Steel_Roughness metallic reflection 0 }
 }
-// A floor at 105-110 °C looks like steel, not like a hot plate: no glow.
-#declare Boil_Floor = texture { Boil_Steel_Inside }
+// The pot's floor is spun steel: fine concentric rings about the centre,
+// which the moving surface visibly bends.
+#declare Boil_Floor = texture {
+  pigment {
+    onion
+    turbulence 0.04
+    color_map {
+      [0.00 color rgb Boil_Steel_Color * 0.86]
+      [0.35 color rgb Boil_Steel_Color * 1.05]
+      [0.60 color rgb Boil_Steel_Color * 0.95]
+      [1.00 color rgb Boil_Steel_Color * 0.86]
+    }
+    scale 0.011
+    translate Boil_Centre
+  }
+  finish { ambient 0 diffuse 0.65 specular 0.3 roughness Boil_Steel_Roughness metallic reflection 0 }
+}
+
+// ---- Stove: a dark enamel hob set in a stone counter, cast-iron pan
+// support, gas burners ------------------------------------------------------
+#declare Boil_Hob = 1.3 * Boil_Size + 0.06;     // half-width of the hob
+box {
+  <-Boil_Hob, Boil_Stove_Top - 0.02, -Boil_Hob>, <Boil_Hob, Boil_Stove_Top, Boil_Hob>
+  translate Boil_Centre
+  texture {
+    pigment { color rgb <0.045, 0.045, 0.05> }
+    finish { ambient 0 diffuse 0.45 specular 0.5 roughness 0.006 reflection { 0.03, 0.12 fresnel on } }
+  }
+  interior { ior 1.5 }
+}
+// The counter around the hob, a pale speckled stone, a little higher.
 difference {
-  box { <-Boil_Wall, -Boil_Wall, -Boil_Wall>, <Boil_W + Boil_Wall, Boil_Pot_H, Boil_L + Boil_Wall> }
-  box { <0, 0, 0>, <Boil_W, Boil_Pot_H + 1, Boil_L> texture { Boil_Floor } }
-  texture { Boil_Steel }
+  box { <-12 * Boil_Size, Boil_Stove_Top - 0.03, -12 * Boil_Size>, <12 * Boil_Size, Boil_Stove_Top + 0.004, 12 * Boil_Size> }
+  box { <-Boil_Hob, Boil_Stove_Top - 1, -Boil_Hob>, <Boil_Hob, 1, Boil_Hob> }
+  translate Boil_Centre
+  texture {
+    pigment {
+      granite
+      color_map {
+        [0.0 color rgb <0.62, 0.60, 0.56>]
+        [0.6 color rgb <0.72, 0.70, 0.66>]
+        [1.0 color rgb <0.50, 0.48, 0.45>]
+      }
+      scale 0.05
+    }
+    finish { ambient 0 diffuse 0.7 specular 0.1 roughness 0.05 }
+  }
 }
-// A rolled rim along the top of the walls.
+#declare Boil_Iron = texture {
+  pigment { color rgb <0.03, 0.03, 0.035> }
+  finish { ambient 0 diffuse 0.5 specular 0.2 roughness 0.06 }
+}
+// The pan support: four arms, each a bar on two feet, from just outside the
+// burners to past the pot, whose tops carry the pot's base.
+#declare Boil_Grate_R = 0.5 * sqrt(Boil_W * Boil_W + Boil_L * Boil_L) * (1 - Boil_Round * 0.29) + 0.015;
+#declare Boil_Grate_In = 0.45 * Boil_Grate_R;
+union {
+  #for (I, 0, 3)
+    union {
+      box { <Boil_Grate_In, -Boil_Wall - 0.006, -0.004>, <Boil_Grate_R, -Boil_Wall, 0.004> }
+      box { <Boil_Grate_R - 0.008, Boil_Stove_Top, -0.004>, <Boil_Grate_R, -Boil_Wall, 0.004> }
+      box { <Boil_Grate_In, Boil_Stove_Top, -0.004>, <Boil_Grate_In + 0.006, -Boil_Wall, 0.004> }
+      rotate y * (45 + 90 * I)
+    }
+  #end
+  translate Boil_Centre
+  texture { Boil_Iron }
+}
+// A burner: a dark enamel cap inside an aluminium crown at radius R, and
+// its flames, a ring of blue jets of emitting media between the crown and
+// the pot's base that spread outwards where they meet it, with a faint blue
+// light that shows on the hob and the pot's base.
+#declare Boil_Crown_H = 0.006;
+#declare Boil_Flame_Jets = 40;
+#macro Boil_Burner(Cx, Cz, R)
+  union {
+    cylinder { <0, Boil_Stove_Top, 0>, <0, Boil_Stove_Top + Boil_Crown_H + 0.002, 0>, R - 0.004
+      texture { pigment { color rgb <0.03, 0.03, 0.03> } finish { ambient 0 diffuse 0.4 specular 0.5 roughness 0.01 } } }
+    torus { R, 0.004 translate y * (Boil_Stove_Top + Boil_Crown_H - 0.004)
+      texture { pigment { color rgb <0.35, 0.34, 0.33> } finish { ambient 0 diffuse 0.6 specular 0.2 roughness 0.05 } } }
+    translate <Cx, 0, Cz>
+  }
+  Boil_Flame_Ring(Cx, Cz, R)
+  light_source {
+    <Cx, Boil_Stove_Top + 0.5 * Boil_Gap, Cz>
+    color rgb <0.25, 0.45, 1.0> * 1.2
+    fade_distance R
+    fade_power 2
+  }
+#end
+#macro Boil_Flame_Ring(Cx, Cz, R)
+  #local Y0 = Boil_Stove_Top + Boil_Crown_H - 0.002;
+  #local H = -Boil_Wall - Y0;
+  // Each jet leans outwards by Lean per metre of height, and its section
+  // fades from the axis over Half (across) and up the height.
+  #local Lean = 1.1;
+  #local Half = 0.0045;
+  #local Flame = function(X, Y, Z) {
+    max(0, 1 - pow((sqrt(X * X + Z * Z) - R - Lean * Y) / (Half + 0.6 * Y), 2) - pow(Y / H, 2))
+  }
+  cylinder {
+    <0, 0, 0>, <0, H, 0>, R + Lean * H + Half + 0.6 * H
+    hollow
+    texture { pigment { color rgbt 1 } finish { ambient 0 diffuse 0 } }
+    interior {
+      media {
+        emission rgb <0.16, 0.38, 1.0> * 320
+        intervals 1
+        samples #if (Boil_Quality = 0) 4 #else 8 #end
+        method 3
+        density { function { Flame(x, y, z) } }
+        density {
+          radial frequency Boil_Flame_Jets
+          density_map { [0.0 rgb 0.2] [0.5 rgb 1.0] [1.0 rgb 0.2] }
+        }
+      }
+    }
+    translate <Cx, Y0, Cz>
+    no_shadow
+  }
+#end
+// A rectangular burner: a loop of flame around its border.
+#macro Boil_Burner_Rect(X0, Z0, X1, Z1)
+  #local Y0 = Boil_Stove_Top + Boil_Crown_H - 0.002;
+  #local H = -Boil_Wall - Y0;
+  box { <X0, Boil_Stove_Top, Z0>, <X1, Boil_Stove_Top + 0.002, Z1>
+    texture { pigment { color rgb <0.03, 0.03, 0.03> } finish { ambient 0 diffuse 0.4 specular 0.5 roughness 0.01 } } }
+  box {
+    <X0, Y0, Z0>, <X1, -Boil_Wall - 0.0005, Z1>
+    hollow
+    texture { pigment { color rgbt 1 } finish { ambient 0 diffuse 0 } }
+    interior {
+      media {
+        emission rgb <0.18, 0.42, 1.0> * 60
+        intervals 1
+        samples #if (Boil_Quality = 0) 4 #else 8 #end
+        method 3
+        density {
+          function { max(0, 1 - min(min(x - X0, X1 - x), min(z - Z0, Z1 - z)) / 0.012) * (1 - (y - Y0) / H) }
+        }
+      }
+    }
+    no_shadow
+  }
+#end
+Boil_Burners()
+
+// ---- Pot: brushed stainless steel, square or round --------------------------
 #macro Boil_Rim_Bar(A, B)
   cylinder { A, B, Boil_Wall * 0.9 }
   sphere { A, Boil_Wall * 0.9 }
 #end
-union {
-  Boil_Rim_Bar(<-Boil_Wall / 2, Boil_Pot_H, -Boil_Wall / 2>, <Boil_W + Boil_Wall / 2, Boil_Pot_H, -Boil_Wall / 2>)
-  Boil_Rim_Bar(<Boil_W + Boil_Wall / 2, Boil_Pot_H, -Boil_Wall / 2>, <Boil_W + Boil_Wall / 2, Boil_Pot_H, Boil_L + Boil_Wall / 2>)
-  Boil_Rim_Bar(<Boil_W + Boil_Wall / 2, Boil_Pot_H, Boil_L + Boil_Wall / 2>, <-Boil_Wall / 2, Boil_Pot_H, Boil_L + Boil_Wall / 2>)
-  Boil_Rim_Bar(<-Boil_Wall / 2, Boil_Pot_H, Boil_L + Boil_Wall / 2>, <-Boil_Wall / 2, Boil_Pot_H, -Boil_Wall / 2>)
-  texture { Boil_Steel }
-}
-// Two loop handles on the x walls.
+#if (Boil_Round = 0)
+  difference {
+    box { <-Boil_Wall, -Boil_Wall, -Boil_Wall>, <Boil_W + Boil_Wall, Boil_Pot_H, Boil_L + Boil_Wall> }
+    box { <0, 0, 0>, <Boil_W, Boil_Pot_H + 1, Boil_L> texture { Boil_Floor } }
+    texture { Boil_Steel }
+  }
+  // A rolled rim along the top of the walls.
+  union {
+    Boil_Rim_Bar(<-Boil_Wall / 2, Boil_Pot_H, -Boil_Wall / 2>, <Boil_W + Boil_Wall / 2, Boil_Pot_H, -Boil_Wall / 2>)
+    Boil_Rim_Bar(<Boil_W + Boil_Wall / 2, Boil_Pot_H, -Boil_Wall / 2>, <Boil_W + Boil_Wall / 2, Boil_Pot_H, Boil_L + Boil_Wall / 2>)
+    Boil_Rim_Bar(<Boil_W + Boil_Wall / 2, Boil_Pot_H, Boil_L + Boil_Wall / 2>, <-Boil_Wall / 2, Boil_Pot_H, Boil_L + Boil_Wall / 2>)
+    Boil_Rim_Bar(<-Boil_Wall / 2, Boil_Pot_H, Boil_L + Boil_Wall / 2>, <-Boil_Wall / 2, Boil_Pot_H, -Boil_Wall / 2>)
+    texture { Boil_Steel }
+  }
+  #declare Boil_X0 = -Boil_Wall;
+  #declare Boil_X1 = Boil_W + Boil_Wall;
+#else
+  difference {
+    cylinder { <0, -Boil_Wall, 0>, <0, Boil_Pot_H, 0>, Boil_R + Boil_Wall }
+    cylinder { <0, 0, 0>, <0, Boil_Pot_H + 1, 0>, Boil_R texture { Boil_Floor } }
+    translate Boil_Centre
+    texture { Boil_Steel }
+  }
+  torus { Boil_R + Boil_Wall / 2, Boil_Wall * 0.9 translate Boil_Centre + y * Boil_Pot_H texture { Boil_Steel } }
+  #declare Boil_X0 = Boil_W / 2 - Boil_R - Boil_Wall;
+  #declare Boil_X1 = Boil_W / 2 + Boil_R + Boil_Wall;
+#end
+// Two loop handles on the walls at x's extremes.
 #macro Boil_Handle(X, Side)
   torus {
     0.22 * Boil_L, 0.006
@@ -159,12 +305,12 @@ union {
   }
 #end
 intersection {
-  Boil_Handle(Boil_W + Boil_Wall, 1)
-  plane { -x, -(Boil_W + Boil_Wall) }
+  Boil_Handle(Boil_X1, 1)
+  plane { -x, -Boil_X1 }
 }
 intersection {
-  Boil_Handle(-Boil_Wall, -1)
-  plane { x, -Boil_Wall }
+  Boil_Handle(Boil_X0, -1)
+  plane { x, Boil_X0 }
 }
 
 // ---- Materials of the changing parts -------------------------------------
@@ -184,9 +330,9 @@ intersection {
     // green and blue (Pope & Fry 1997): with fade_power 1001 the light
     // falls as exp(-(1 - fade_color) d / fade_distance), so over a 10 cm
     // column only a faint blue-green tint.
-    fade_distance 1
+    fade_distance Boil_Fade_Distance
     fade_power 1001
-    fade_color <0.65, 0.94, 0.99>
+    fade_color Boil_Fade_Color
   }
 }
 #declare Boil_Bubble_Material = material {
@@ -211,12 +357,25 @@ intersection {
 // floor, merged so that refraction sees one interface. The height field's
 // unit box is padded half a node past the walls (see heightfield.rs).
 #macro Boil_Water(File, Scale, Translate, Box_Top)
-  merge {
-    height_field { png File smooth scale Scale translate Translate }
-    box { <-Boil_Wall / 2, -0.0005, -Boil_Wall / 2>, <Boil_W + Boil_Wall / 2, Box_Top, Boil_L + Boil_Wall / 2> }
-    material { Boil_Water_Material }
-    // Clear water casts no shadow worth its cost (a shadow ray would test
-    // the height field and every bubble).
-    no_shadow
-  }
+  #if (Boil_Round = 0)
+    merge {
+      height_field { png File smooth scale Scale translate Translate }
+      box { <-Boil_Wall / 2, -0.0005, -Boil_Wall / 2>, <Boil_W + Boil_Wall / 2, Box_Top, Boil_L + Boil_Wall / 2> }
+      material { Boil_Water_Material }
+      // Clear water casts no shadow worth its cost (a shadow ray would test
+      // the height field and every bubble).
+      no_shadow
+    }
+  #else
+    // Clipped to the round wall: a clean circular edge, half a wall into it.
+    intersection {
+      merge {
+        height_field { png File smooth scale Scale translate Translate }
+        box { <-Boil_Wall / 2, -0.0005, -Boil_Wall / 2>, <Boil_W + Boil_Wall / 2, Box_Top, Boil_L + Boil_Wall / 2> }
+      }
+      cylinder { <Boil_W / 2, -0.001, Boil_L / 2>, <Boil_W / 2, Boil_Pot_H, Boil_L / 2>, Boil_R + Boil_Wall / 2 }
+      material { Boil_Water_Material }
+      no_shadow
+    }
+  #end
 #end

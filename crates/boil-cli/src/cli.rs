@@ -1,11 +1,12 @@
 //! The command line, declared with clap: every command and its arguments.
 //!
 //! This file depends only on the value types that arguments parse into
-//! ([`Format`], [`FrameSize`], [`Quality`]); the commands depend on it, never
+//! ([`Format`], [`FrameSize`], [`Quality`], [`View`]); the commands depend on it, never
 //! the other way round.
 
 use crate::offline::format::Format;
 use crate::offline::quality::{FrameSize, Quality};
+use crate::offline::shot::View;
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -188,6 +189,21 @@ pub struct RenderArgs {
     /// frames folder.
     #[arg(long)]
     pub force: bool,
+    /// The camera: three-quarter (the default: the whole pot from the front
+    /// left, above the rim), top, side (from just above the hob: the pot
+    /// and the flames under it) or close (the water's surface filling the
+    /// frame). Framed for the frame's aspect.
+    #[arg(long, value_name = "VIEW")]
+    pub camera: Option<View>,
+    /// A shot file (TOML): camera position and target, field of view,
+    /// lights, environment, water absorption, pot colour and roughness (see
+    /// docs/formats.md). --camera picks the view over the file's.
+    #[arg(long, value_name = "FILE")]
+    pub shot: Option<PathBuf>,
+    /// Sub-frames averaged per frame for motion blur, simulated at evenly
+    /// spaced times within a shutter of half the frame interval (1: none).
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u16).range(1..=64))]
+    pub motion_blur: u16,
     /// Frames rendered at once (default: one per core, each povray on one
     /// thread; see docs/benchmarks.md). Each povray gets `threads / jobs`
     /// render threads, where `threads` is the global --threads (default:

@@ -6,6 +6,7 @@
 //! [`crate::frames::FrameClock`].
 
 pub mod blender_script;
+pub mod blur;
 pub mod child;
 pub mod export;
 pub mod export_obj;
@@ -13,6 +14,7 @@ pub mod export_ply;
 pub mod export_usda;
 pub mod ffmpeg;
 pub mod format;
+pub mod framing;
 pub mod heightfield;
 pub mod mesh;
 pub mod plot;
@@ -22,5 +24,6 @@ pub mod povray_scene;
 pub mod quality;
 pub mod render;
 pub mod render_dir;
+pub mod shot;
 pub mod snapshot;
 pub mod tools;

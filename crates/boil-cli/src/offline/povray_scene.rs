@@ -1,11 +1,14 @@
 //! POV-Ray 3.7 scene files: the shared include (`boil_static.inc`, the pot,
-//! stove, light, environment and materials), the per-render include
-//! (`boil_scene.inc`: this scene's dimensions, heat sources and quality) and
+//! stove, burners, camera, lights, environment and materials), the
+//! per-render include (`boil_scene.inc`: this scene's pot, its burners, the
+//! quality and the shot) and
 //! one small file per frame with only what changes: the surface height field
 //! and the bubbles.
 
+use super::framing::{self, Pot};
 use super::heightfield::{self, HeightImage};
 use super::quality::Quality;
+use super::shot::Shot;
 use super::snapshot::Snapshot;
 use boil_core::{HeatSource, Scene};
 use std::fmt::Write;
@@ -17,43 +20,42 @@ pub const STATIC_NAME: &str = "boil_static.inc";
 /// File name of the per-render include.
 pub const SCENE_NAME: &str = "boil_scene.inc";
 
-/// The per-render include: declarations the static include needs, then the
-/// static include itself.
-pub fn scene_include(scene: &Scene, quality: Quality) -> String {
-    let c = &scene.container;
+/// The per-render include: declarations the static include needs (the
+/// pot, the burners, the shot), then the static include itself.
+pub fn scene_include(scene: &Scene, quality: Quality, shot: &Shot) -> String {
+    let pot = Pot::of(scene);
     let mut s = String::new();
     let _ = writeln!(s, "// boil: scene {:?}, quality {quality}. Written by `boil render`.", scene.name);
-    let _ = writeln!(s, "#declare Boil_W = {};", c.width);
-    let _ = writeln!(s, "#declare Boil_L = {};", c.length);
-    let _ = writeln!(s, "#declare Boil_Depth = {};", c.water_depth);
+    let _ = writeln!(s, "#declare Boil_W = {};", pot.w);
+    let _ = writeln!(s, "#declare Boil_L = {};", pot.l);
+    let _ = writeln!(s, "#declare Boil_Depth = {};", pot.depth);
+    let _ = writeln!(s, "#declare Boil_Round = {};", pot.shape.sdl_flag());
+    let _ = writeln!(s, "#declare Boil_Wall = {};", framing::WALL);
+    let _ = writeln!(s, "#declare Boil_Rim = {};", pot.rim_above_water());
+    let _ = writeln!(s, "#declare Boil_Gap = {};", framing::FLAME_GAP);
     let _ = writeln!(s, "#declare Boil_Quality = {};", quality.sdl_level());
-    let _ = writeln!(s, "#declare Boil_Heat_Region = {};", heat_region(&scene.heat_sources));
+    s.push_str(&burners(&scene.heat_sources));
+    s.push_str(&shot.sdl());
     let _ = writeln!(s, "#include \"{STATIC_NAME}\"");
     s
 }
 
-/// The heat sources' footprint as one object spanning y ∈ \[−1, 1\].
-fn heat_region(sources: &[HeatSource]) -> String {
-    let parts: Vec<String> = sources
-        .iter()
-        .map(|h| match h {
+/// The `Boil_Burners()` macro: a ring burner of a disk source's radius at
+/// its centre, a rectangular one along a rectangle source's border.
+fn burners(sources: &[HeatSource]) -> String {
+    let mut s = String::from("#macro Boil_Burners()\n");
+    for h in sources {
+        match h {
             HeatSource::Disk { center, radius, .. } => {
-                format!(
-                    "cylinder {{ <{}, -1, {}>, <{}, 1, {}>, {} }}",
-                    center[0], center[1], center[0], center[1], radius
-                )
+                let _ = writeln!(s, "  Boil_Burner({}, {}, {})", center[0], center[1], radius);
             }
             HeatSource::Rect { min, max, .. } => {
-                format!("box {{ <{}, -1, {}>, <{}, 1, {}> }}", min[0], min[1], max[0], max[1])
+                let _ = writeln!(s, "  Boil_Burner_Rect({}, {}, {}, {})", min[0], min[1], max[0], max[1]);
             }
-        })
-        .collect();
-    match parts.len() {
-        // No source: an empty footprint far below the stove.
-        0 => "sphere { <0, -100, 0>, 1e-6 }".into(),
-        1 => parts[0].clone(),
-        _ => format!("merge {{ {} }}", parts.join(" ")),
+        }
     }
+    s.push_str("#end\n");
+    s
 }
 
 /// One frame's scene file, referring to its height image by file name.
@@ -102,15 +104,17 @@ mod tests {
     use crate::offline::snapshot::BubbleRec;
 
     #[test]
-    fn heat_region_covers_each_source_shape() {
-        assert!(heat_region(&[]).contains("-100"));
-        let one = heat_region(&[HeatSource::Disk { center: [0.1, 0.2], radius: 0.05, power: 1.0 }]);
-        assert!(one.starts_with("cylinder") && one.contains("0.05"));
-        let two = heat_region(&[
+    fn each_heat_source_gets_a_burner_of_its_shape() {
+        assert_eq!(burners(&[]), "#macro Boil_Burners()\n#end\n");
+        let two = burners(&[
             HeatSource::Disk { center: [0.1, 0.2], radius: 0.05, power: 1.0 },
             HeatSource::Rect { min: [0.0, 0.0], max: [0.1, 0.1], power: 1.0 },
         ]);
-        assert!(two.starts_with("merge") && two.contains("box"));
+        assert!(
+            two.contains("  Boil_Burner(0.1, 0.2, 0.05)\n")
+                && two.contains("Boil_Burner_Rect(0, 0, 0.1, 0.1)"),
+            "{two}"
+        );
     }
 
     #[test]

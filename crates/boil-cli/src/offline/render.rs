@@ -6,13 +6,15 @@
 //! writing overlap with rendering. Finished frames survive an interruption
 //! (see [`super::render_dir`]).
 
+use super::framing::Pot;
 use super::povray::PovrayJob;
 use super::render_dir::{self, frame_png};
+use super::shot::{self, Shot};
 use super::snapshot::{self, Snapshot};
-use super::{child, ffmpeg, heightfield, povray_scene, tools};
+use super::{blur, child, ffmpeg, heightfield, povray_scene, tools};
 use crate::cli::{RenderArgs, Start};
 use crate::error::{Error, Result};
-use crate::frames::{self, FrameClock};
+use crate::frames::FrameClock;
 use crate::output;
 use boil_core::Simulation;
 use std::path::{Path, PathBuf};
@@ -64,6 +66,7 @@ pub fn render(args: &RenderArgs) -> Result<()> {
             steady.time
         }
     };
+    let shot = load_shot(args, &scene)?;
     let frames_dir = match &args.keep_frames {
         Some(d) => d.clone(),
         None => sibling(&args.out, ".frames"),
@@ -74,6 +77,8 @@ pub fn render(args: &RenderArgs) -> Result<()> {
         start,
         &args.size.to_string(),
         args.quality.name(),
+        shot.to_json(),
+        args.motion_blur,
     );
     let (pov_dir, owned) = render_dir::open(&frames_dir, &settings, clock.frames, args.force)?;
     child::end_with_signals(format!(
@@ -83,7 +88,7 @@ pub fn render(args: &RenderArgs) -> Result<()> {
     output::write_atomic(&pov_dir.join(povray_scene::STATIC_NAME), povray_scene::STATIC_INC.as_bytes())?;
     output::write_atomic(
         &pov_dir.join(povray_scene::SCENE_NAME),
-        povray_scene::scene_include(&scene, args.quality).as_bytes(),
+        povray_scene::scene_include(&scene, args.quality, &shot).as_bytes(),
     )?;
 
     let done = (0..clock.frames).filter(|&k| render_dir::is_done(&frames_dir, k)).count();
@@ -106,7 +111,8 @@ pub fn render(args: &RenderArgs) -> Result<()> {
     bar.reset_eta();
 
     let started = Instant::now();
-    let mut t = render_frames(scene, start, &clock, &frames_dir, &job, jobs, &bar)?;
+    let mut t =
+        render_frames(scene, start, &clock, args.motion_blur as usize, &frames_dir, &job, jobs, &bar)?;
     bar.finish_and_clear();
 
     let tmp = output::tmp_path(&args.out);
@@ -136,18 +142,37 @@ pub fn render(args: &RenderArgs) -> Result<()> {
     Ok(())
 }
 
-/// A frame ready for povray: its number and scene file name.
-struct Task {
-    k: usize,
-    scene: String,
+/// The shot of a render: `--shot`'s file (if any) with `--camera`'s view,
+/// framed for `--size`.
+fn load_shot(args: &RenderArgs, scene: &boil_core::Scene) -> Result<Shot> {
+    let text = match &args.shot {
+        Some(p) => {
+            Some(std::fs::read_to_string(p).map_err(|e| crate::error::io("cannot read shot file", p, e))?)
+        }
+        None => None,
+    };
+    let aspect = args.size.width as f64 / args.size.height as f64;
+    shot::resolve(text.as_deref(), args.camera, &Pot::of(scene), aspect).map_err(|e| match &args.shot {
+        Some(p) => Error(format!("shot file {}: {e}", p.display())),
+        None => Error(e),
+    })
 }
 
-/// Simulates every frame, writes the unfinished ones and renders them on
-/// `jobs` workers.
+/// A frame ready for povray: its number and its sub-frames' scene file
+/// names (one without motion blur).
+struct Task {
+    k: usize,
+    scenes: Vec<String>,
+}
+
+/// Simulates every frame (and its `subframes` sub-frames), writes the
+/// unfinished ones and renders them on `jobs` workers.
+#[allow(clippy::too_many_arguments)]
 fn render_frames(
     scene: boil_core::Scene,
     start: f64,
     clock: &FrameClock,
+    subframes: usize,
     frames_dir: &Path,
     job: &PovrayJob<'_>,
     jobs: usize,
@@ -198,21 +223,46 @@ fn render_frames(
         let sim_clock = Instant::now();
         let mut in_callback = 0.0;
         snapshot::preroll(&mut sim, start)?;
-        let result = frames::drive(&mut sim, clock, |k, sim, _| -> Result<()> {
-            let cb = Instant::now();
-            if failed.load(Ordering::Relaxed) {
-                return Err(Error("stopped after a failed frame".into()));
+        let mut steps = 0u64;
+        let mut result = Ok(());
+        for k in 0..clock.frames {
+            let gap = (k + 1 < clock.frames).then(|| clock.step_of(k + 1) - clock.step_of(k));
+            let subs = blur::sub_times(subframes, clock.fps, clock.dt, gap);
+            let done = render_dir::is_done(frames_dir, k);
+            let mut scenes = Vec::with_capacity(subs.len());
+            for (j, sub) in subs.iter().enumerate() {
+                // Frames already rendered only need the simulation stepped
+                // on to their own step.
+                if done && j > 0 {
+                    break;
+                }
+                while steps < clock.step_of(k) + sub.extra_steps {
+                    sim.try_step()?;
+                    steps += 1;
+                }
+                if done {
+                    continue;
+                }
+                let cb = Instant::now();
+                if failed.load(Ordering::Relaxed) {
+                    result = Err(Error("stopped after a failed frame".into()));
+                    break;
+                }
+                let snap = blur::drifted(Snapshot::take(&sim, k), sub.drift);
+                scenes.push(write_frame(job.dir, &snap, j)?);
+                t.write += cb.elapsed().as_secs_f64();
+                in_callback += cb.elapsed().as_secs_f64();
             }
-            if !render_dir::is_done(frames_dir, k) {
-                let w = Instant::now();
-                let scene = write_frame(job.dir, &Snapshot::take(sim, k))?;
-                t.write += w.elapsed().as_secs_f64();
+            if result.is_err() {
+                break;
+            }
+            if !done {
                 render_start.get_or_insert_with(Instant::now);
-                tx.send(Task { k, scene }).map_err(|_| Error("the render workers stopped".into()))?;
+                let cb = Instant::now();
+                tx.send(Task { k, scenes }).map_err(|_| Error("the render workers stopped".into()))?;
+                in_callback += cb.elapsed().as_secs_f64();
             }
-            in_callback += cb.elapsed().as_secs_f64();
-            Ok(())
-        });
+        }
         t.simulate = sim_clock.elapsed().as_secs_f64() - in_callback;
         drop(tx);
         result
@@ -228,33 +278,49 @@ fn render_frames(
     Ok(t)
 }
 
-/// Writes frame `snap`'s height image and scene file into `pov_dir`;
-/// returns the scene's file name.
-fn write_frame(pov_dir: &Path, snap: &Snapshot) -> Result<String> {
+/// Writes sub-frame `j` of frame `snap`'s height image and scene file into
+/// `pov_dir` (sub-frame 0 is the frame); returns the scene's file name.
+fn write_frame(pov_dir: &Path, snap: &Snapshot, j: usize) -> Result<String> {
     let img = heightfield::encode(snap).map_err(Error)?;
-    let height = format!("height_{:06}.png", snap.index);
+    let sub = if j == 0 { String::new() } else { format!("_s{j}") };
+    let height = format!("height_{:06}{sub}.png", snap.index);
     output::write_atomic(&pov_dir.join(&height), &img.png)?;
-    let scene = format!("frame_{:06}.pov", snap.index);
+    let scene = format!("frame_{:06}{sub}.pov", snap.index);
     output::write_atomic(&pov_dir.join(&scene), povray_scene::frame_sdl(snap, &height, &img).as_bytes())?;
     Ok(scene)
 }
 
 /// Renders one frame to a temporary name and renames it when povray has
-/// succeeded.
+/// succeeded; with sub-frames, renders each into `pov/` and writes their
+/// mean.
 fn render_one(job: &PovrayJob<'_>, frames_dir: &Path, task: &Task) -> std::result::Result<(), String> {
     let final_path = frames_dir.join(frame_png(task.k));
     // povray insists on a .png ending; render_dir clears stale ones.
     let tmp = frames_dir.join(render_dir::partial_png(task.k));
-    // povray runs in pov/, one level below the frames.
-    let tmp_rel = format!("../{}", tmp.file_name().unwrap_or_default().to_string_lossy());
-    let fail = |msg: String| {
-        format!("frame {} failed to render ({}):\n{msg}", task.k, job.dir.join(&task.scene).display())
+    let fail = |scene: &str, msg: String| {
+        format!("frame {} failed to render ({}):\n{msg}", task.k, job.dir.join(scene).display())
     };
-    job.render(&task.scene, &tmp_rel).map_err(fail)?;
-    if !tmp.is_file() {
-        return Err(fail(format!("povray succeeded but wrote no image at {}", tmp.display())));
+    if let [scene] = task.scenes.as_slice() {
+        // povray runs in pov/, one level below the frames.
+        let tmp_rel = format!("../{}", tmp.file_name().unwrap_or_default().to_string_lossy());
+        job.render(scene, &tmp_rel).map_err(|e| fail(scene, e))?;
+        if !tmp.is_file() {
+            return Err(fail(scene, format!("povray succeeded but wrote no image at {}", tmp.display())));
+        }
+        return output::commit(&tmp, &final_path).map_err(|e| fail(scene, e.0));
     }
-    output::commit(&tmp, &final_path).map_err(|e| fail(e.0))
+    let mut images = Vec::with_capacity(task.scenes.len());
+    for (j, scene) in task.scenes.iter().enumerate() {
+        let image = render_dir::sub_png(task.k, j);
+        job.render(scene, &image).map_err(|e| fail(scene, e))?;
+        let path = job.dir.join(&image);
+        images.push(
+            std::fs::read(&path).map_err(|e| fail(scene, format!("cannot read {}: {e}", path.display())))?,
+        );
+    }
+    let mean = blur::average(&images)
+        .map_err(|e| fail(&task.scenes[0], format!("averaging the sub-frames: {e}")))?;
+    output::write_atomic(&final_path, &mean).map_err(|e| fail(&task.scenes[0], e.0))
 }
 
 /// `path` with `suffix` appended to its file name.

@@ -1,9 +1,11 @@
 //! The frames folder of a render, which makes renders resumable.
 //!
 //! Layout: `frame_NNNNNN.png` (the finished frames, numbered from 0),
-//! `render.json` (what the frames are of, and which files boil writes
-//! there), and `pov/` (the POV-Ray files: `boil_static.inc`,
-//! `boil_scene.inc`, `frame_NNNNNN.pov` and its `height_NNNNNN.png`).
+//! `render.json` (what the frames are of, the shot included, and which
+//! files boil writes there), and `pov/` (the POV-Ray files:
+//! `boil_static.inc`, `boil_scene.inc`, `frame_NNNNNN.pov` and its
+//! `height_NNNNNN.png`; with motion blur also each sub-frame's
+//! `frame_NNNNNN_sJ.pov`, `height_NNNNNN_sJ.png` and image `sub_NNNNNN_J.png`).
 //! POV-Ray writes each image under a temporary name that is renamed only
 //! once povray has exited successfully, so a frame whose PNG exists is
 //! complete. Run again with the same settings, a render skips those frames.
@@ -37,16 +39,31 @@ pub const FRAME_PATTERN: &str = "frame_%06d.png";
 
 /// What the frames in a folder depend on: a frame can be reused only when
 /// every one of these is the same.
-pub fn settings(scene_toml: &str, fps: f64, start: f64, size: &str, quality: &str) -> Value {
+pub fn settings(
+    scene_toml: &str,
+    fps: f64,
+    start: f64,
+    size: &str,
+    quality: &str,
+    shot: Value,
+    subframes: u16,
+) -> Value {
     json!({
         "format": FORMAT,
-        "version": 1,
+        "version": 2,
         "scene": scene_toml,
         "fps": fps,
         "start": start,
         "size": size,
         "quality": quality,
+        "shot": shot,
+        "motion_blur": {"subframes": subframes, "shutter": super::blur::SHUTTER},
     })
+}
+
+/// The image of sub-frame `j` of frame `k`, in `pov/` (motion blur only).
+pub fn sub_png(k: usize, j: usize) -> String {
+    format!("sub_{k:06}_{j}.png")
 }
 
 /// The POV-Ray files' folder inside a frames folder.
@@ -55,18 +72,25 @@ const POV: &str = "pov";
 /// its state file (`{frame:06}` is the frame number).
 const UNFINISHED: [&str; 2] = ["frame_{frame:06}.partial.png", "frame_{frame:06}.partial.pov-state"];
 
-/// The files a render writes into a frames folder besides `render.json`,
-/// for frames 0 … frames − 1.
-pub fn written(frames: usize) -> Written {
-    Written {
-        files: vec![format!("{POV}/{STATIC_NAME}"), format!("{POV}/{SCENE_NAME}")],
-        per_frame: ["frame_{frame:06}.png", UNFINISHED[0], UNFINISHED[1]]
-            .into_iter()
-            .map(String::from)
-            .chain([format!("{POV}/frame_{{frame:06}}.pov"), format!("{POV}/height_{{frame:06}}.png")])
-            .collect(),
-        frames,
+/// The files a render of `subframes` sub-frames a frame writes into a
+/// frames folder besides `render.json`, for frames 0 … frames − 1.
+pub fn written(frames: usize, subframes: u16) -> Written {
+    let mut per_frame: Vec<String> = ["frame_{frame:06}.png", UNFINISHED[0], UNFINISHED[1]]
+        .into_iter()
+        .map(String::from)
+        .chain([format!("{POV}/frame_{{frame:06}}.pov"), format!("{POV}/height_{{frame:06}}.png")])
+        .collect();
+    if subframes > 1 {
+        for j in 0..subframes {
+            per_frame.push(format!("{POV}/sub_{{frame:06}}_{j}.png"));
+            per_frame.push(format!("{POV}/sub_{{frame:06}}_{j}.pov-state"));
+            if j > 0 {
+                per_frame.push(format!("{POV}/frame_{{frame:06}}_s{j}.pov"));
+                per_frame.push(format!("{POV}/height_{{frame:06}}_s{j}.png"));
+            }
+        }
     }
+    Written { files: vec![format!("{POV}/{STATIC_NAME}"), format!("{POV}/{SCENE_NAME}")], per_frame, frames }
 }
 
 /// Opens (or creates) the frames folder `dir` for a render of `frames`
@@ -77,6 +101,7 @@ pub fn written(frames: usize) -> Written {
 /// refused otherwise; a folder that is not a frames folder and not empty is
 /// never touched.
 pub fn open(dir: &Path, settings: &Value, frames: usize, force: bool) -> Result<(PathBuf, Written)> {
+    let subframes = settings["motion_blur"]["subframes"].as_u64().unwrap_or(1) as u16;
     let manifest = dir.join(MANIFEST);
     let mut covered = frames;
     if dir.exists() {
@@ -111,7 +136,7 @@ pub fn open(dir: &Path, settings: &Value, frames: usize, force: bool) -> Result<
     }
     output::create_dir(dir)?;
     // The manifest first, listing every file the render may write.
-    let owned = written(covered);
+    let owned = written(covered, subframes);
     let mut text = settings.clone();
     if let Some(m) = text.as_object_mut() {
         m.insert(out_dir::KEY.into(), owned.to_json());
@@ -136,7 +161,7 @@ fn settings_of(manifest: &Value) -> Value {
 
 /// Names the settings that differ, for the refusal message.
 fn differences(old: &Value, new: &Value) -> String {
-    let keys = ["scene", "fps", "start", "size", "quality", "version"];
+    let keys = ["scene", "fps", "start", "size", "quality", "shot", "motion_blur", "version"];
     let diff: Vec<&str> = keys.iter().copied().filter(|k| old.get(k) != new.get(k)).collect();
     if diff.is_empty() {
         "unreadable render.json".into()
@@ -184,7 +209,7 @@ mod tests {
     #[test]
     fn same_settings_resume_other_settings_need_force() {
         let d = tmp("resume");
-        let a = settings("seed = 1", 24.0, 0.0, "160x120", "draft");
+        let a = settings("seed = 1", 24.0, 0.0, "160x120", "draft", Value::Null, 1);
         open(&d, &a, 2, false).unwrap();
         fs::write(d.join(frame_png(0)), b"png").unwrap();
         fs::write(d.join(partial_png(1)), b"half").unwrap();
@@ -193,7 +218,7 @@ mod tests {
         assert!(!d.join(partial_png(1)).exists(), "half-written frames are removed");
         assert!(!d.join("frame_000001.partial.pov-state").exists(), "and povray's state files");
         assert!(is_done(&d, 0) && !is_done(&d, 1));
-        let b = settings("seed = 1", 30.0, 0.0, "160x120", "draft");
+        let b = settings("seed = 1", 30.0, 0.0, "160x120", "draft", Value::Null, 1);
         let e = open(&d, &b, 2, false).unwrap_err().0;
         assert!(e.contains("different fps") && e.contains("--force"), "{e}");
         let (_, owned) = open(&d, &b, 2, true).unwrap();
@@ -207,7 +232,7 @@ mod tests {
         let d = tmp("foreign");
         fs::create_dir_all(&d).unwrap();
         fs::write(d.join("holiday.jpg"), b"x").unwrap();
-        let e = open(&d, &settings("", 24.0, 0.0, "", ""), 1, true).unwrap_err().0;
+        let e = open(&d, &settings("", 24.0, 0.0, "", "", Value::Null, 1), 1, true).unwrap_err().0;
         assert!(e.contains("not a boil frames folder"), "{e}");
         fs::remove_dir_all(&d).unwrap();
     }
@@ -215,13 +240,13 @@ mod tests {
     #[test]
     fn force_and_cleanup_never_delete_files_boil_did_not_write() {
         let d = tmp("mixed");
-        let a = settings("seed = 1", 24.0, 0.0, "160x120", "draft");
+        let a = settings("seed = 1", 24.0, 0.0, "160x120", "draft", Value::Null, 1);
         open(&d, &a, 3, false).unwrap();
         fs::write(d.join(frame_png(0)), b"png").unwrap();
         fs::write(d.join("pov/frame_000000.pov"), b"pov").unwrap();
         fs::write(d.join("frame_final_poster.png"), b"mine").unwrap();
         fs::write(d.join("pov/my.pov"), b"mine").unwrap();
-        let b = settings("seed = 2", 24.0, 0.0, "160x120", "draft");
+        let b = settings("seed = 2", 24.0, 0.0, "160x120", "draft", Value::Null, 1);
         let e = open(&d, &b, 3, true).unwrap_err().0;
         assert!(e.contains("frame_final_poster.png") && e.contains("pov/my.pov"), "{e}");
         assert!(is_done(&d, 0) && d.join("pov/frame_000000.pov").exists(), "a refusal deletes nothing");
