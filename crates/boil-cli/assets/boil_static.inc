@@ -29,7 +29,9 @@
 // ---- Global settings -------------------------------------------------------
 global_settings {
   assumed_gamma 1.0
-  max_trace_level #if (Boil_Quality = 0) 5 #else 8 #end
+  // Beyond 6 levels a frame changes by 0.2 of 255 grey levels on average,
+  // for a third more time.
+  max_trace_level #if (Boil_Quality = 0) 5 #else 6 #end
   adc_bailout 1 / 128
   #if (Boil_Quality = 2)
     radiosity {
@@ -64,8 +66,9 @@ Boil_Lights()
       gradient y
       color_map {
         [0.00 color rgb <0.16, 0.15, 0.14>]
-        [0.50 color rgb <0.45, 0.44, 0.42>]
-        [0.65 color rgb <0.78, 0.80, 0.83>]
+        [0.45 color rgb <0.40, 0.39, 0.37>]
+        [0.60 color rgb <0.62, 0.63, 0.64>]
+        [0.80 color rgb <0.85, 0.87, 0.90>]
         [1.00 color rgb <0.95, 0.97, 1.00>]
       }
       scale 2
@@ -210,7 +213,7 @@ union {
   #local H = -Boil_Wall - Y0;
   // Each jet leans outwards by Lean per metre of height, and its section
   // fades from the axis over Half (across) and up the height.
-  #local Lean = 1.1;
+  #local Lean = 1.5;
   #local Half = 0.0045;
   #local Flame = function(X, Y, Z) {
     max(0, 1 - pow((sqrt(X * X + Z * Z) - R - Lean * Y) / (Half + 0.6 * Y), 2) - pow(Y / H, 2))

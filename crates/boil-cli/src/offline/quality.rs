@@ -9,7 +9,8 @@ use std::str::FromStr;
 pub enum Quality {
     /// No anti-aliasing, trace depth 5: for checking a shot.
     Draft,
-    /// Adaptive anti-aliasing (threshold 0.3), trace depth 8: the shot.
+    /// Adaptive anti-aliasing (threshold 0.3, 2 × 2 samples where needed),
+    /// trace depth 6: the shot.
     Final,
     /// `final` plus radiosity (about 2.5× the time for a subtle gain in this
     /// scene: light bounced off the pot's walls).
@@ -33,7 +34,7 @@ impl Quality {
     pub fn povray_args(self) -> &'static [&'static str] {
         match self {
             Quality::Draft => &["-A"],
-            Quality::Final | Quality::Radiosity => &["+A0.3", "+AM1", "+R3"],
+            Quality::Final | Quality::Radiosity => &["+A0.3", "+AM1", "+R2"],
         }
     }
 

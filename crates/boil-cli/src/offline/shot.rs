@@ -74,9 +74,9 @@ impl View {
     /// Azimuth and elevation of the camera \[deg\] (see [`framing::fit`]).
     fn direction(self) -> (f64, f64) {
         match self {
-            View::ThreeQuarter => (20.0, 28.0),
+            View::ThreeQuarter => (20.0, 45.0),
             View::Top => (0.0, 88.0),
-            View::Side => (14.0, 7.0),
+            View::Side => (14.0, 9.0),
             View::Close => (20.0, 52.0),
         }
     }
@@ -530,7 +530,8 @@ mod tests {
                 x0 > -0.99 && x1 < 0.99 && y0 > -0.99 && y1 < 0.99,
                 "{w}x{h}: pot cut: {x0} {x1} {y0} {y1}"
             );
-            let (_, _, wy0, wy1) = b.bounds(&pot.water()).unwrap();
+            // The water's surface, as seen over the rim.
+            let (_, _, wy0, wy1) = b.bounds(&pot.surface()).unwrap();
             assert!((wy1 - wy0) / 2.0 >= 0.5, "{w}x{h}: water spans {} of the height", (wy1 - wy0) / 2.0);
         }
     }
