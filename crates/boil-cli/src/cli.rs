@@ -247,6 +247,11 @@ pub struct ExportArgs {
 pub struct PlotArgs {
     #[command(flatten)]
     pub sim: SimArgs,
+    /// Plot the output folder of a `boil run` instead of simulating: the
+    /// charts its files allow (no radius histogram; no floor maps or rise
+    /// speeds from a --stats-only run).
+    #[arg(long, value_name = "RUN_DIR", conflicts_with_all = ["scene", "seconds", "fps", "seed", "allow_large"])]
+    pub from: Option<PathBuf>,
     /// Times \[s\] of the floor temperature maps, comma-separated (default:
     /// a quarter, half and the end of the run).
     #[arg(long, value_delimiter = ',')]

@@ -19,6 +19,7 @@ pub mod heightfield;
 pub mod mesh;
 pub mod plot;
 pub mod plot_data;
+pub mod plot_from;
 pub mod povray;
 pub mod povray_scene;
 pub mod quality;

@@ -7,7 +7,10 @@
 //! and at the surface), `floor_<t>s.png` (floor temperature maps in
 //! centimetres at equal scale, one colour scale for all the maps),
 //! `rise_speed.png` (mean rise speed of free bubbles against height) and
-//! `plots.json` (what was plotted).
+//! `plots.json` (what was plotted, and what was left out and why).
+//!
+//! The data come from a simulation run here, or from the output folder of
+//! a `boil run` (`--from`, see [`super::plot_from`]).
 
 use super::plot_data::{self, FloorMap, RunData, HEIGHT_BINS};
 use crate::cli::PlotArgs;
@@ -34,52 +37,100 @@ const FONT_PATHS: &[&str] = &[
 ];
 
 /// The charts drawn for every run (the floor maps come on top).
-const CHARTS: [&str; 4] = ["counts.png", "vapour.png", "sizes.png", "rise_speed.png"];
+pub const CHARTS: [&str; 4] = ["counts.png", "vapour.png", "sizes.png", "rise_speed.png"];
 
-/// Runs the command.
+/// Runs the command: simulates the scene, or reads a run's output
+/// (`--from`).
 pub fn plot(args: &PlotArgs) -> Result<()> {
     load_font()?;
+    if let Some(dir) = &args.from {
+        return super::plot_from::plot(args, dir);
+    }
     let scene = crate::scene_arg::load(args.sim.scene.as_deref(), args.sim.seed, args.sim.allow_large)?;
     let dt = scene.time.dt as f64;
     let steps = (args.sim.seconds / dt).round().max(1.0) as u64;
     let sample_every = ((1.0 / args.sim.fps) / dt).round().max(1.0) as u64;
-    let times: Vec<f64> = if args.floor_at.is_empty() {
-        vec![0.25 * args.sim.seconds, 0.5 * args.sim.seconds, args.sim.seconds]
-    } else {
-        args.floor_at.clone()
-    };
-    for &t in &times {
-        if !(t.is_finite() && t >= 0.0 && t <= args.sim.seconds + 0.5 * dt) {
-            return Err(Error(format!(
-                "--floor-at {t}: times must be within the run, [0, {}] s",
-                args.sim.seconds
-            )));
-        }
-    }
+    let times = floor_times(&args.floor_at, args.sim.seconds, 0.5 * dt)?;
     let floor_steps: Vec<u64> = times.iter().map(|t| (t / dt).round() as u64).collect();
     out_dir::prepare_dir(&args.out, MANIFEST, args.force)?;
     let mut sim = Simulation::new(scene)?;
     let data = plot_data::collect(&mut sim, steps, sample_every, &floor_steps)?;
-    let out = &args.out;
-    let floor_files: Vec<String> = data.floors.iter().map(|f| format!("floor_{:.2}s.png", f.time)).collect();
-    // The manifest before the charts, listing every file about to be drawn.
-    write_manifest(out, args, &sim, &data, &floor_files, false)?;
-    counts(&out.join(CHARTS[0]), &data)?;
     // The calibrated model's quanta are 1e-13 kg of vapour: litres at the
     // surface's pressure; the paper's are its own unit.
     let litres = sim.calibrated().map(|c| VAPOUR_QUANTUM / c.vapour_surface.rho * 1e3);
-    vapour(&out.join(CHARTS[1]), &data, litres)?;
-    sizes(&out.join(CHARTS[2]), &data)?;
-    rise(&out.join(CHARTS[3]), &data)?;
+    let c = &sim.scene().container;
+    let plan = Plan {
+        scene: sim.scene().name.clone(),
+        seconds: args.sim.seconds,
+        charts: CHARTS.to_vec(),
+        skipped: Vec::new(),
+        from: None,
+        litres,
+        size: (c.width, c.length),
+        generated: "generated",
+    };
+    draw(&args.out, &plan, &data)
+}
+
+/// The floor map times: `asked`, or a quarter, half and the end of a run
+/// of `seconds`; each must lie in \[0, seconds\] (give or take `slack`).
+pub fn floor_times(asked: &[f64], seconds: f64, slack: f64) -> Result<Vec<f64>> {
+    let times = if asked.is_empty() { vec![0.25 * seconds, 0.5 * seconds, seconds] } else { asked.to_vec() };
+    for &t in &times {
+        if !(t.is_finite() && t >= 0.0 && t <= seconds + slack) {
+            return Err(Error(format!(
+                "--floor-at {t}: times must be within the run, [0, {}] s",
+                seconds as f32
+            )));
+        }
+    }
+    Ok(times)
+}
+
+/// What a plot folder gets: which charts, and the facts its manifest and
+/// the charts need.
+pub struct Plan {
+    /// The scene's name.
+    pub scene: String,
+    /// Seconds of simulation plotted.
+    pub seconds: f64,
+    /// The charts of [`CHARTS`] to draw.
+    pub charts: Vec<&'static str>,
+    /// The charts left out, each with why.
+    pub skipped: Vec<(&'static str, String)>,
+    /// The run folder the data came from, if not simulated here.
+    pub from: Option<std::path::PathBuf>,
+    /// Litres of vapour per quantum at the surface, for the calibrated model.
+    pub litres: Option<f64>,
+    /// The pot's width and length \[m\].
+    pub size: (f32, f32),
+    /// The legend of the vapour chart's "generated" line.
+    pub generated: &'static str,
+}
+
+/// Draws the planned charts of `data` (and its floor maps) into `out`,
+/// which must be prepared, with the manifest before and after.
+pub fn draw(out: &Path, plan: &Plan, data: &RunData) -> Result<()> {
+    let floor_files: Vec<String> = data.floors.iter().map(|f| format!("floor_{:.2}s.png", f.time)).collect();
+    // The manifest before the charts, listing every file about to be drawn.
+    write_manifest(out, plan, data, &floor_files, false)?;
+    for &chart in &plan.charts {
+        let path = out.join(chart);
+        match chart {
+            "counts.png" => counts(&path, data)?,
+            "vapour.png" => vapour(&path, data, plan.litres, plan.generated)?,
+            "sizes.png" => sizes(&path, data)?,
+            _ => rise(&path, data)?,
+        }
+    }
     // One colour scale for every map, so that maps at different times compare.
     let all = data.floors.iter().flat_map(|f| f.t.iter().copied());
     let scale = all.fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), t| (lo.min(t), hi.max(t)));
-    let c = &sim.scene().container;
     for (f, name) in data.floors.iter().zip(&floor_files) {
-        floor(&out.join(name), f, scale, (c.width, c.length))?;
+        floor(&out.join(name), f, scale, plan.size)?;
     }
-    write_manifest(out, args, &sim, &data, &floor_files, true)?;
-    eprintln!("{} charts written to {}", CHARTS.len() + floor_files.len(), out.display());
+    write_manifest(out, plan, data, &floor_files, true)?;
+    eprintln!("{} charts written to {}", plan.charts.len() + floor_files.len(), out.display());
     Ok(())
 }
 
@@ -109,24 +160,27 @@ fn draw_err<E: std::fmt::Debug>(path: &Path) -> impl Fn(E) -> Error + '_ {
 /// Writes `plots.json`: what is (or, until `complete`, is being) plotted.
 fn write_manifest(
     out: &Path,
-    args: &PlotArgs,
-    sim: &Simulation,
+    plan: &Plan,
     data: &RunData,
     floor_files: &[String],
     complete: bool,
 ) -> Result<()> {
     let written = Written {
-        files: CHARTS.iter().map(|c| c.to_string()).chain(floor_files.iter().cloned()).collect(),
+        files: plan.charts.iter().map(|c| c.to_string()).chain(floor_files.iter().cloned()).collect(),
         per_frame: Vec::new(),
         frames: 0,
     };
+    let skipped: serde_json::Map<String, serde_json::Value> =
+        plan.skipped.iter().map(|(c, why)| (c.to_string(), why.clone().into())).collect();
     let manifest = serde_json::json!({
         "format": "boil-plots",
         "version": 1,
         "complete": complete,
-        "scene": sim.scene().name,
-        "seconds": args.sim.seconds,
-        "files": CHARTS,
+        "scene": plan.scene,
+        "seconds": plan.seconds,
+        "from": plan.from.as_ref().map(|p| p.display().to_string()),
+        "files": plan.charts,
+        "skipped": skipped,
         "floor_maps": floor_files,
         "departures": data.departure_radii.len(),
         "pops": data.surface_radii.len(),
@@ -176,10 +230,11 @@ fn counts(path: &Path, d: &RunData) -> Result<()> {
 }
 
 /// Vapour made, popped and held, in litres at the surface's pressure when
-/// `litres` (per quantum) is known, else in the paper's quanta.
-fn vapour(path: &Path, d: &RunData, litres: Option<f64>) -> Result<()> {
+/// `litres` (per quantum) is known, else in the paper's quanta; `generated`
+/// is the legend of the first line.
+fn vapour(path: &Path, d: &RunData, litres: Option<f64>, generated: &'static str) -> Result<()> {
     let series: [Line; 3] = [
-        ("generated", RGBColor(200, 80, 30), |s| s.generated as f64),
+        (generated, RGBColor(200, 80, 30), |s| s.generated as f64),
         ("popped", RGBColor(30, 110, 200), |s| s.popped as f64),
         ("in bubbles", RGBColor(120, 120, 120), |s| s.alive as f64),
     ];
