@@ -203,7 +203,7 @@ union {
   Boil_Flame_Ring(Cx, Cz, R)
   light_source {
     <Cx, Boil_Stove_Top + 0.5 * Boil_Gap, Cz>
-    color rgb <0.25, 0.45, 1.0> * 1.2
+    color rgb <0.25, 0.45, 1.0> * 2.5
     fade_distance R
     fade_power 2
   }
@@ -224,7 +224,7 @@ union {
     texture { pigment { color rgbt 1 } finish { ambient 0 diffuse 0 } }
     interior {
       media {
-        emission rgb <0.16, 0.38, 1.0> * 320
+        emission rgb <0.2, 0.45, 1.0> * 800
         intervals 1
         samples #if (Boil_Quality = 0) 4 #else 8 #end
         method 3

@@ -84,3 +84,31 @@ impl Image {
 pub fn luma(p: [f32; 3]) -> f32 {
     0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]
 }
+
+/// The camera a render used, as its frames folder's `render.json` records it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Camera {
+    pub view: Option<String>,
+    pub position: [f64; 3],
+    pub look_at: [f64; 3],
+    /// Vertical field of view [deg].
+    pub fov: f64,
+    pub aspect: f64,
+}
+
+impl Camera {
+    /// The camera of the render whose frames are in `frames`.
+    pub fn of(frames: &Path) -> Camera {
+        let text = std::fs::read_to_string(frames.join("render.json")).unwrap();
+        let m: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let c = &m["shot"]["camera"];
+        let v3 = |v: &serde_json::Value| [0, 1, 2].map(|i| v[i].as_f64().unwrap());
+        Camera {
+            view: c["view"].as_str().map(String::from),
+            position: v3(&c["position"]),
+            look_at: v3(&c["look_at"]),
+            fov: c["fov"].as_f64().unwrap(),
+            aspect: c["aspect"].as_f64().unwrap(),
+        }
+    }
+}

@@ -13,15 +13,10 @@ const W: f64 = 0.24;
 const L: f64 = 0.24;
 const DEPTH: f64 = 0.10;
 
-/// Where the shared include's camera (assets/boil_static.inc) puts the
-/// scene point `p` on a `w × h` image: POV-Ray's perspective camera with
-/// `look_at`, sky +y, a horizontal angle of 40° and square pixels.
-fn project(p: [f64; 3], w: f64, h: f64) -> (f64, f64) {
-    let s = W.max(L);
-    let pot_h = DEPTH + 0.3 * DEPTH + 0.012;
-    let c = [W / 2.0, 0.6 * DEPTH, L / 2.0];
-    let loc = [c[0] - 0.45 * s, c[1] + 2.05 * s, c[2] - 2.1 * s];
-    let at = [c[0], c[1] - 0.1 * pot_h, c[2] + 0.03 * s];
+/// Where the camera `render.json` records (POV-Ray's perspective camera
+/// with `look_at`, sky +y, square pixels) puts the scene point `p` on a
+/// `w × h` image.
+fn project(cam: &Camera, p: [f64; 3], w: f64, h: f64) -> (f64, f64) {
     let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let cross = |a: [f64; 3], b: [f64; 3]| {
@@ -31,14 +26,14 @@ fn project(p: [f64; 3], w: f64, h: f64) -> (f64, f64) {
         let l = dot(a, a).sqrt();
         [a[0] / l, a[1] / l, a[2] / l]
     };
-    let d = norm(sub(at, loc));
+    let d = norm(sub(cam.look_at, cam.position));
     let r = norm(cross([0.0, 1.0, 0.0], d));
     let u = cross(d, r);
-    let v = sub(p, loc);
+    let v = sub(p, cam.position);
     let (x, y, z) = (dot(v, r), dot(v, u), dot(v, d));
-    let t = (20.0f64).to_radians().tan();
-    let aspect = w / h;
-    ((0.5 + x / (2.0 * z * t)) * w, (0.5 - y * aspect / (2.0 * z * t)) * h)
+    let tv = (cam.fov / 2.0).to_radians().tan();
+    let th = tv * w / h;
+    ((0.5 + x / (2.0 * z * th)) * w, (0.5 - y / (2.0 * z * tv)) * h)
 }
 
 /// Mean absolute difference of two images over the pixels `inside` picks.
@@ -56,7 +51,7 @@ fn mean_diff(a: &Image, b: &Image, inside: impl Fn(f64, f64) -> bool) -> (f32, u
     (sum / n.max(1) as f32, n)
 }
 
-fn render_one(dir: &Path, name: &str, start: &str) -> Image {
+fn render_one(dir: &Path, name: &str, start: &str) -> (Image, Camera) {
     let frames = dir.join(format!("{name}_frames"));
     let out = dir.join(format!("{name}.mp4"));
     boil_ok(&[
@@ -76,7 +71,7 @@ fn render_one(dir: &Path, name: &str, start: &str) -> Image {
         "--keep-frames",
         frames.to_str().unwrap(),
     ]);
-    Image::read(&frames.join("frame_000000.png"))
+    (Image::read(&frames.join("frame_000000.png")), Camera::of(&frames))
 }
 
 #[test]
@@ -85,8 +80,10 @@ fn a_tiny_frame_shows_pot_water_and_bubbles_where_they_belong() {
     require("ffmpeg", "ffmpeg");
     let dir = scratch("frame");
     // Still water at t = 0; boiling water (bubbles, waves) at t = 2 s.
-    let still = render_one(&dir, "still", "0");
-    let boiling = render_one(&dir, "boiling", "2");
+    let (still, cam) = render_one(&dir, "still", "0");
+    let (boiling, cam2) = render_one(&dir, "boiling", "2");
+    assert_eq!(cam, cam2, "the camera does not depend on the simulation");
+    assert_eq!(cam.view.as_deref(), Some("three-quarter"), "the default view");
     let (w, h) = (still.width as f64, still.height as f64);
     assert_eq!((still.width, still.height), (160, 120));
 
@@ -97,7 +94,7 @@ fn a_tiny_frame_shows_pot_water_and_bubbles_where_they_belong() {
     assert!(sd > 0.08 && (0.1..0.9).contains(&mean), "image looks blank: mean {mean}, sd {sd}");
 
     // The pot: the middle of its front wall's outside is grey steel.
-    let (fx, fy) = project([W / 2.0, 0.5 * DEPTH, -0.004], w, h);
+    let (fx, fy) = project(&cam, [W / 2.0, 0.5 * DEPTH, -0.004], w, h);
     let wall = boiling.at(fx, fy);
     let sat = wall.iter().cloned().fold(0.0f32, f32::max) - wall.iter().cloned().fold(1.0f32, f32::min);
     assert!(luma(wall) > 0.25 && sat < 0.12, "front wall at ({fx:.0}, {fy:.0}) is not steel grey: {wall:?}");
@@ -105,8 +102,8 @@ fn a_tiny_frame_shows_pot_water_and_bubbles_where_they_belong() {
     // Water and bubbles: boiling changes the picture seen through the
     // middle of the water surface (over the burner), and nowhere outside the
     // pot.
-    let (cx, cy) = project([W / 2.0, DEPTH, L / 2.0], w, h);
-    let (ex, _) = project([W / 2.0 + 0.05, DEPTH, L / 2.0], w, h);
+    let (cx, cy) = project(&cam, [W / 2.0, DEPTH, L / 2.0], w, h);
+    let (ex, _) = project(&cam, [W / 2.0 + 0.05, DEPTH, L / 2.0], w, h);
     let r = (ex - cx).abs();
     let (inside, n_in) = mean_diff(&still, &boiling, |x, y| (x - cx).hypot(y - cy) < r);
     assert!(n_in > 50, "the water's centre projects into the image");
@@ -114,7 +111,7 @@ fn a_tiny_frame_shows_pot_water_and_bubbles_where_they_belong() {
     let corners: Vec<(f64, f64)> =
         [[-0.01, 0.0, -0.01], [W + 0.01, 0.0, -0.01], [-0.01, 0.2, L + 0.01], [W + 0.01, 0.2, L + 0.01]]
             .iter()
-            .map(|&p| project(p, w, h))
+            .map(|&p| project(&cam, p, w, h))
             .collect();
     let left = corners.iter().map(|c| c.0).fold(f64::INFINITY, f64::min) - 12.0;
     let right = corners.iter().map(|c| c.0).fold(f64::NEG_INFINITY, f64::max) + 12.0;

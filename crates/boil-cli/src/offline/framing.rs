@@ -133,11 +133,16 @@ impl Pot {
     pub fn whole(&self) -> Vec<[f64; 3]> {
         let mut p = self.outline(WALL + RIM_BAR, self.height() + RIM_BAR);
         p.extend(self.outline(WALL, self.stove_top()));
+        // The loop handles stand out from the walls at x's extremes: flat
+        // ellipses 0.44 L long and 0.154 L high (plus their 6 mm tube),
+        // centred 12 mm below the rim.
         let (x0, x1) = self.x_extent();
-        let (y_lo, y_hi) = (self.height() - 0.012 - 0.077 * self.l, self.height());
-        for y in [y_lo, y_hi] {
-            p.push([x0 - HANDLE_REACH, y, self.l / 2.0]);
-            p.push([x1 + HANDLE_REACH, y, self.l / 2.0]);
+        let (hy, hz) = (0.077 * self.l + 0.006, 0.22 * self.l + 0.006);
+        for y in [self.height() - 0.012 - hy, self.height() - 0.012 + hy] {
+            for z in [self.l / 2.0 - hz, self.l / 2.0 + hz] {
+                p.push([x0 - HANDLE_REACH, y, z]);
+                p.push([x1 + HANDLE_REACH, y, z]);
+            }
         }
         p
     }

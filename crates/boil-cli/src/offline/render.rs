@@ -41,8 +41,6 @@ pub struct Timings {
 
 /// Runs the command.
 pub fn render(args: &RenderArgs) -> Result<()> {
-    let povray = tools::find(&tools::POVRAY)?;
-    let ffmpeg_exe = tools::find(&tools::FFMPEG)?;
     if args.out.exists() && !args.force {
         return Err(Error(format!("{} already exists; pass --force to replace it", args.out.display())));
     }
@@ -50,6 +48,9 @@ pub fn render(args: &RenderArgs) -> Result<()> {
         return Err(Error(format!("{} is a folder; -o names the MP4 file to write", args.out.display())));
     }
     let scene = crate::scene_arg::load(args.sim.scene.as_deref(), args.sim.seed, args.sim.allow_large)?;
+    let shot = load_shot(args, &scene)?;
+    let povray = tools::find(&tools::POVRAY)?;
+    let ffmpeg_exe = tools::find(&tools::FFMPEG)?;
     let clock = FrameClock::new(args.sim.seconds, args.sim.fps, scene.time.dt);
     let start = match args.start {
         Start::At(t) => t,
@@ -66,7 +67,6 @@ pub fn render(args: &RenderArgs) -> Result<()> {
             steady.time
         }
     };
-    let shot = load_shot(args, &scene)?;
     let frames_dir = match &args.keep_frames {
         Some(d) => d.clone(),
         None => sibling(&args.out, ".frames"),
