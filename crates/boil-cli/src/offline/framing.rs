@@ -4,9 +4,11 @@
 //!
 //! Coordinates are the container's: metres, y up, the pot's inner floor
 //! y = 0, inner walls x = 0, x = W, z = 0, z = L (a round pot is the circle
-//! of diameter min(W, L) centred in that square). POV-Ray's camera looks
+//! of diameter min(W, L) centred in that square, as in
+//! `boil_core::scene::Outline`). POV-Ray's camera looks
 //! with +x to the right when it faces +z, which is what [`Basis`] computes.
 
+use boil_core::scene::PotShape;
 use boil_core::Scene;
 
 /// Wall and floor thickness of the pot \[m\].
@@ -22,29 +24,11 @@ pub const MARGIN: f64 = 0.05;
 /// Points around a round pot's outline when framing it.
 const ROUND_POINTS: usize = 48;
 
-/// The pot's shape in the picture.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PotShape {
-    /// Vertical walls on the rectangle W × L.
-    Box,
-    /// A cylinder of diameter min(W, L), centred on the rectangle.
-    #[allow(dead_code)] // drawn once scenes can describe a round pot
-    Round,
-}
-
-impl PotShape {
-    /// The shape a scene's pot is drawn with. Scenes describe a rectangular
-    /// container, drawn as a box.
-    pub fn of(_scene: &Scene) -> PotShape {
-        PotShape::Box
-    }
-
-    /// 1 for round, 0 for box (the scene include's `Boil_Round`).
-    pub fn sdl_flag(self) -> u32 {
-        match self {
-            PotShape::Box => 0,
-            PotShape::Round => 1,
-        }
+/// 1 for a round pot, 0 for a box (the scene include's `Boil_Round`).
+pub fn sdl_flag(shape: PotShape) -> u32 {
+    match shape {
+        PotShape::Box => 0,
+        PotShape::Round => 1,
     }
 }
 
@@ -65,7 +49,7 @@ impl Pot {
     /// The pot of `scene`.
     pub fn of(scene: &Scene) -> Pot {
         let c = &scene.container;
-        Pot { shape: PotShape::of(scene), w: c.width as f64, l: c.length as f64, depth: c.water_depth as f64 }
+        Pot { shape: scene.shape, w: c.width as f64, l: c.length as f64, depth: c.water_depth as f64 }
     }
 
     /// Height of the wall above the water \[m\].

@@ -29,7 +29,7 @@ pub fn scene_include(scene: &Scene, quality: Quality, shot: &Shot) -> String {
     let _ = writeln!(s, "#declare Boil_W = {};", pot.w);
     let _ = writeln!(s, "#declare Boil_L = {};", pot.l);
     let _ = writeln!(s, "#declare Boil_Depth = {};", pot.depth);
-    let _ = writeln!(s, "#declare Boil_Round = {};", pot.shape.sdl_flag());
+    let _ = writeln!(s, "#declare Boil_Round = {};", framing::sdl_flag(pot.shape));
     let _ = writeln!(s, "#declare Boil_Wall = {};", framing::WALL);
     let _ = writeln!(s, "#declare Boil_Rim = {};", pot.rim_above_water());
     let _ = writeln!(s, "#declare Boil_Gap = {};", framing::FLAME_GAP);
