@@ -322,12 +322,16 @@ mod tests {
     }
 
     #[test]
-    fn round_outlines_are_circles_inside_the_square() {
+    fn outlines_are_the_scenes_circle_or_rectangle() {
         let mut pot = default_pot();
-        pot.shape = PotShape::Round;
+        assert_eq!(pot.shape, PotShape::Round, "the default pot is round");
+        let h = 0.5 * pot.w;
         for p in pot.outline(0.0, 0.0) {
-            let r = (p[0] - 0.12).hypot(p[2] - 0.12);
-            assert!((r - 0.12).abs() < 1e-9);
+            assert!(((p[0] - h).hypot(p[2] - h) - h).abs() < 1e-9, "{p:?}");
         }
+        pot.shape = PotShape::Box;
+        let corners = pot.outline(WALL, 1.0);
+        assert_eq!(corners.len(), 4);
+        assert_eq!(corners[2], [pot.w + WALL, 1.0, pot.l + WALL]);
     }
 }
