@@ -23,6 +23,7 @@
 // A round pot is the circle of diameter min(W, L) centred on the plan.
 #declare Boil_R = min(Boil_W, Boil_L) / 2;
 #declare Boil_Stove_Top = -Boil_Wall - Boil_Gap;
+#declare Boil_Handle_R = 0.035;               // a round pot's handle rings
 #declare IOR_Water = 1.33;
 #declare IOR_Air = 1.0;
 
@@ -297,24 +298,33 @@ Boil_Burners()
   #declare Boil_X0 = Boil_W / 2 - Boil_R - Boil_Wall;
   #declare Boil_X1 = Boil_W / 2 + Boil_R + Boil_Wall;
 #end
-// Two loop handles on the walls at x's extremes.
-#macro Boil_Handle(X, Side)
-  torus {
-    0.22 * Boil_L, 0.006
-    scale <0.35, 1, 1>
-    rotate z * 90
-    translate <X + Side * 0.012, Boil_Pot_H - 0.012, Boil_L / 2>
-    texture { Boil_Steel }
-  }
+// Two handles on the walls at x's extremes: on a square pot flat loops
+// standing out from the wall, on a round one horizontal half rings whose
+// ends sink into the curved wall.
+#if (Boil_Round = 0)
+  #macro Boil_Handle(X, Side)
+    intersection {
+      torus {
+        0.22 * Boil_L, 0.006
+        scale <0.35, 1, 1>
+        rotate z * 90
+        translate <X + Side * 0.012, Boil_Pot_H - 0.012, Boil_L / 2>
+      }
+      plane { -Side * x, -Side * X }
+      texture { Boil_Steel }
+    }
+  #end
+#else
+  #macro Boil_Handle(X, Side)
+    intersection {
+      torus { Boil_Handle_R, 0.006 translate <X - Side * 0.004, Boil_Pot_H - 0.018, Boil_L / 2> }
+      plane { -Side * x, -Side * X }
+      texture { Boil_Steel }
+    }
+  #end
 #end
-intersection {
-  Boil_Handle(Boil_X1, 1)
-  plane { -x, -Boil_X1 }
-}
-intersection {
-  Boil_Handle(Boil_X0, -1)
-  plane { x, Boil_X0 }
-}
+Boil_Handle(Boil_X1, 1)
+Boil_Handle(Boil_X0, -1)
 
 // ---- Materials of the changing parts -------------------------------------
 #declare Boil_Water_Material = material {

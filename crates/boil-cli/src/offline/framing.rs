@@ -17,7 +17,7 @@ pub const WALL: f64 = 0.004;
 pub const RIM_BAR: f64 = 0.9 * WALL;
 /// Gap between the pot's base and the stove top, where the flames burn \[m\].
 pub const FLAME_GAP: f64 = 0.028;
-/// How far the loop handles reach out from the wall \[m\].
+/// How far a square pot's loop handles reach out from the wall \[m\].
 pub const HANDLE_REACH: f64 = 0.019;
 /// Fraction of the frame's half-size left free around the fitted outline.
 pub const MARGIN: f64 = 0.05;
@@ -117,15 +117,21 @@ impl Pot {
     pub fn whole(&self) -> Vec<[f64; 3]> {
         let mut p = self.outline(WALL + RIM_BAR, self.height() + RIM_BAR);
         p.extend(self.outline(WALL, self.stove_top()));
-        // The loop handles stand out from the walls at x's extremes: flat
-        // ellipses 0.44 L long and 0.154 L high (plus their 6 mm tube),
-        // centred 12 mm below the rim.
+        // The handles stand out from the walls at x's extremes: on a box
+        // flat loops 0.44 L long and 0.154 L high (plus their 6 mm tube),
+        // centred 12 mm below the rim; on a round pot half rings of radius
+        // 35 mm, 18 mm below it.
         let (x0, x1) = self.x_extent();
-        let (hy, hz) = (0.077 * self.l + 0.006, 0.22 * self.l + 0.006);
-        for y in [self.height() - 0.012 - hy, self.height() - 0.012 + hy] {
+        let (reach, hy, hz, y) = match self.shape {
+            PotShape::Box => {
+                (HANDLE_REACH, 0.077 * self.l + 0.006, 0.22 * self.l + 0.006, self.height() - 0.012)
+            }
+            PotShape::Round => (0.037, 0.006, 0.041, self.height() - 0.018),
+        };
+        for y in [y - hy, y + hy] {
             for z in [self.l / 2.0 - hz, self.l / 2.0 + hz] {
-                p.push([x0 - HANDLE_REACH, y, z]);
-                p.push([x1 + HANDLE_REACH, y, z]);
+                p.push([x0 - reach, y, z]);
+                p.push([x1 + reach, y, z]);
             }
         }
         p

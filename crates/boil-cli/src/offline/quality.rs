@@ -9,8 +9,10 @@ use std::str::FromStr;
 pub enum Quality {
     /// No anti-aliasing, trace depth 5: for checking a shot.
     Draft,
-    /// Adaptive anti-aliasing (threshold 0.3, 2 × 2 samples where needed),
-    /// trace depth 6: the shot.
+    /// Adaptive anti-aliasing (threshold 0.3; POV-Ray's method 2, which
+    /// shares samples at pixel corners, one level of subdivision), trace
+    /// depth 6: the shot. Method 1 at depth 2 was crisper on the bubbles
+    /// but took 2.3 times as long.
     Final,
     /// `final` plus radiosity (about 2.5× the time for a subtle gain in this
     /// scene: light bounced off the pot's walls).
@@ -34,7 +36,7 @@ impl Quality {
     pub fn povray_args(self) -> &'static [&'static str] {
         match self {
             Quality::Draft => &["-A"],
-            Quality::Final | Quality::Radiosity => &["+A0.3", "+AM1", "+R2"],
+            Quality::Final | Quality::Radiosity => &["+A0.3", "+AM2", "+R1"],
         }
     }
 
