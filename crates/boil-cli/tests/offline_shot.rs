@@ -50,7 +50,15 @@ fn named_views_frame_the_pot_and_show_the_flames() {
     let (cs, ct, cp) = (Camera::of(&side), Camera::of(&three), Camera::of(&top));
     assert_eq!(cs.view.as_deref(), Some("side"));
     assert_eq!(ct.view.as_deref(), Some("three-quarter"));
-    assert!(cs.position[1] < 0.12 && cp.position[1] > 0.4, "side from low, top from high: {cs:?} {cp:?}");
+    let elevation = |c: &Camera| {
+        let d = [0, 1, 2].map(|i| c.position[i] - c.look_at[i]);
+        d[1].atan2(d[0].hypot(d[2])).to_degrees()
+    };
+    let (es, et, ep) = (elevation(&cs), elevation(&ct), elevation(&cp));
+    assert!(
+        es < 15.0 && (35.0..55.0).contains(&et) && ep > 80.0,
+        "side {es}, three-quarter {et}, top {ep} deg"
+    );
     assert!((ct.aspect - 160.0 / 120.0).abs() < 1e-6 && ct.fov == 30.0, "{ct:?}");
     let (s, t, p) = (
         Image::read(&side.join("frame_000000.png")),
