@@ -141,14 +141,6 @@ impl Pot {
     pub fn surface(&self) -> Vec<[f64; 3]> {
         self.outline(0.0, self.depth)
     }
-
-    /// The water body: its outline at the floor and at the surface.
-    #[cfg(test)]
-    pub fn water(&self) -> Vec<[f64; 3]> {
-        let mut p = self.outline(0.0, 0.0);
-        p.extend(self.surface());
-        p
-    }
 }
 
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
@@ -193,7 +185,7 @@ impl Basis {
     pub fn new(location: [f64; 3], look_at: [f64; 3], fov: f64, aspect: f64) -> Option<Basis> {
         let d = sub(look_at, location);
         let len = dot(d, d).sqrt();
-        if !(len > 1e-9) {
+        if len.is_nan() || len <= 1e-9 {
             return None;
         }
         let forward = [d[0] / len, d[1] / len, d[2] / len];
