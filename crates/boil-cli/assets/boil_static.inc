@@ -366,6 +366,21 @@ Boil_Handle(Boil_X0, -1)
   object { Spheres material { Boil_Bubble_Material } no_shadow }
 #end
 
+// The spray of a frame: a union of droplet spheres given by the frame file,
+// each drawn at least a pixel across (see povray_air.rs), and Opacity the
+// share of that disc the droplet really covers. Small specks of clear water:
+// what shows of them is the key light's glint and a little of the room.
+#macro Boil_Spray(Drops, Opacity)
+  object {
+    Drops
+    texture {
+      pigment { color rgbt <0.92, 0.95, 1.0, 1 - Opacity> }
+      finish { ambient 0 emission 0.15 diffuse 0.6 specular 1.2 roughness 0.01 }
+    }
+    no_shadow
+  }
+#end
+
 // The water body: the surface height field closed by a box down to the
 // floor, merged so that refraction sees one interface. The height field's
 // unit box is padded half a node past the walls (see heightfield.rs).

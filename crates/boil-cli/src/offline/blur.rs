@@ -3,11 +3,11 @@
 //!
 //! Sub-frame j (0 … N − 1) of frame k shows t_k + j S / N, S the shutter
 //! time: the simulation stepped on by round(j S / N / dt) steps past frame
-//! k's own step (never past frame k + 1's), and the bubbles moved on by
-//! their velocity over what rounding left. Sub-frame 0 is the frame itself,
-//! so one sub-frame is no blur at all. The images are averaged in linear
-//! light (decoded from sRGB, averaged, encoded again), which is what a
-//! camera's open shutter sums.
+//! k's own step (never past frame k + 1's), and the bubbles and droplets
+//! moved on by their velocity over what rounding left. Sub-frame 0 is the
+//! frame itself, so one sub-frame is no blur at all. The images are
+//! averaged in linear light (decoded from sRGB, averaged, encoded again),
+//! which is what a camera's open shutter sums.
 
 use super::snapshot::Snapshot;
 
@@ -39,15 +39,14 @@ pub fn sub_times(n: usize, fps: f64, dt: f64, gap: Option<u64>) -> Vec<SubTime> 
         .collect()
 }
 
-/// `snap` with every bubble moved on by its velocity for `drift` seconds.
+/// `snap` with every bubble and spray droplet moved on by its velocity for
+/// `drift` seconds.
 pub fn drifted(mut snap: Snapshot, drift: f64) -> Snapshot {
     if drift != 0.0 {
         let d = drift as f32;
-        for b in &mut snap.bubbles {
-            for (p, v) in b.p.iter_mut().zip(b.v) {
-                *p += v * d;
-            }
-        }
+        let moved = |p: &mut [f32; 3], v: [f32; 3]| p.iter_mut().zip(v).for_each(|(p, v)| *p += v * d);
+        snap.bubbles.iter_mut().for_each(|b| moved(&mut b.p, b.v));
+        snap.spray.iter_mut().for_each(|s| moved(&mut s.p, s.v));
     }
     snap
 }

@@ -21,6 +21,7 @@ pub mod plot;
 pub mod plot_data;
 pub mod plot_from;
 pub mod povray;
+pub mod povray_air;
 pub mod povray_scene;
 pub mod quality;
 pub mod render;

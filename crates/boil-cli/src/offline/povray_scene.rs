@@ -2,11 +2,12 @@
 //! stove, burners, camera, lights, environment and materials), the
 //! per-render include (`boil_scene.inc`: this scene's pot, its burners, the
 //! quality and the shot) and
-//! one small file per frame with only what changes: the surface height field
-//! and the bubbles.
+//! one small file per frame with only what changes: the surface height field,
+//! the bubbles and the spray.
 
 use super::framing::{self, Pot};
 use super::heightfield::{self, HeightImage};
+use super::povray_air::{self, Air};
 use super::quality::Quality;
 use super::shot::Shot;
 use super::snapshot::Snapshot;
@@ -58,8 +59,9 @@ fn burners(sources: &[HeatSource]) -> String {
     s
 }
 
-/// One frame's scene file, referring to its height image by file name.
-pub fn frame_sdl(snap: &Snapshot, height_file: &str, img: &HeightImage) -> String {
+/// One frame's scene file, referring to its height image by file name;
+/// `air` says how the spray and steam are drawn.
+pub fn frame_sdl(snap: &Snapshot, height_file: &str, img: &HeightImage, air: &Air) -> String {
     let (scale, tr) = heightfield::placement(snap, img);
     let mut s = String::with_capacity(256 + 48 * snap.bubbles.len());
     s.push_str("#version 3.7;\n");
@@ -72,6 +74,7 @@ pub fn frame_sdl(snap: &Snapshot, height_file: &str, img: &HeightImage) -> Strin
         scale[0], scale[1], scale[2], tr[0], tr[1], tr[2], box_top
     );
     write_bubbles(&mut s, snap);
+    povray_air::write_spray(&mut s, &snap.spray, &air.pixel);
     s
 }
 

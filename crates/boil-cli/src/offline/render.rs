@@ -8,6 +8,7 @@
 
 use super::framing::Pot;
 use super::povray::PovrayJob;
+use super::povray_air::{Air, Pixel};
 use super::render_dir::{self, frame_png};
 use super::shot::{self, Shot};
 use super::snapshot::{self, Snapshot};
@@ -106,13 +107,14 @@ pub fn render(args: &RenderArgs) -> Result<()> {
         quality: args.quality,
         threads: (cores / jobs).max(1),
     };
+    let air = Air { pixel: Pixel::of(&shot, args.size), steam: false };
     let bar = crate::progress::bar(clock.frames as u64, "frames");
     bar.set_position(done as u64);
     bar.reset_eta();
 
     let started = Instant::now();
     let mut t =
-        render_frames(scene, start, &clock, args.motion_blur as usize, &frames_dir, &job, jobs, &bar)?;
+        render_frames(scene, start, &clock, args.motion_blur as usize, &frames_dir, &job, jobs, &air, &bar)?;
     bar.finish_and_clear();
 
     let tmp = output::tmp_path(&args.out);
@@ -176,6 +178,7 @@ fn render_frames(
     frames_dir: &Path,
     job: &PovrayJob<'_>,
     jobs: usize,
+    air: &Air,
     bar: &indicatif::ProgressBar,
 ) -> Result<Timings> {
     let mut sim = Simulation::new(scene)?;
@@ -249,7 +252,7 @@ fn render_frames(
                     break;
                 }
                 let snap = blur::drifted(Snapshot::take(&sim, k), sub.drift);
-                scenes.push(write_frame(job.dir, &snap, j)?);
+                scenes.push(write_frame(job.dir, &snap, j, air)?);
                 t.write += cb.elapsed().as_secs_f64();
                 in_callback += cb.elapsed().as_secs_f64();
             }
@@ -280,13 +283,16 @@ fn render_frames(
 
 /// Writes sub-frame `j` of frame `snap`'s height image and scene file into
 /// `pov_dir` (sub-frame 0 is the frame); returns the scene's file name.
-fn write_frame(pov_dir: &Path, snap: &Snapshot, j: usize) -> Result<String> {
+fn write_frame(pov_dir: &Path, snap: &Snapshot, j: usize, air: &Air) -> Result<String> {
     let img = heightfield::encode(snap).map_err(Error)?;
     let sub = if j == 0 { String::new() } else { format!("_s{j}") };
     let height = format!("height_{:06}{sub}.png", snap.index);
     output::write_atomic(&pov_dir.join(&height), &img.png)?;
     let scene = format!("frame_{:06}{sub}.pov", snap.index);
-    output::write_atomic(&pov_dir.join(&scene), povray_scene::frame_sdl(snap, &height, &img).as_bytes())?;
+    output::write_atomic(
+        &pov_dir.join(&scene),
+        povray_scene::frame_sdl(snap, &height, &img, air).as_bytes(),
+    )?;
     Ok(scene)
 }
 
