@@ -24,11 +24,12 @@ const STATS: &str = "stats.jsonl";
 /// The scene, every key.
 const SCENE: &str = "scene.toml";
 /// The per-frame data files, `{frame:06}` standing for the frame number.
-const FRAME_FILES: [&str; 4] = [
+const FRAME_FILES: [&str; 5] = [
     "frames/surface_{frame:06}.npy",
     "frames/floor_{frame:06}.npy",
     "frames/bubbles_{frame:06}.npy",
     "frames/spray_{frame:06}.npy",
+    "frames/steam_{frame:06}.npy",
 ];
 
 /// Layout of one record of `bubbles_NNNNNN.npy`, 29 bytes, packed.
@@ -56,6 +57,21 @@ const SPRAY_FIELDS: &[Field] = &[
     Field { name: "radius", dtype: "<f4" },
 ];
 const SPRAY_RECORD: usize = 32;
+
+/// Layout of one record of `steam_NNNNNN.npy`, 40 bytes, packed.
+const STEAM_FIELDS: &[Field] = &[
+    Field { name: "id", dtype: "<u4" },
+    Field { name: "x", dtype: "<f4" },
+    Field { name: "y", dtype: "<f4" },
+    Field { name: "z", dtype: "<f4" },
+    Field { name: "vx", dtype: "<f4" },
+    Field { name: "vy", dtype: "<f4" },
+    Field { name: "vz", dtype: "<f4" },
+    Field { name: "radius", dtype: "<f4" },
+    Field { name: "mist", dtype: "<f4" },
+    Field { name: "temperature", dtype: "<f4" },
+];
+const STEAM_RECORD: usize = 40;
 
 /// Runs the command.
 pub fn run(args: &RunArgs) -> Result<()> {
@@ -102,7 +118,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
 }
 
 fn write_frame(out: &Path, k: usize, sim: &Simulation, buf: &mut Vec<u8>) -> Result<()> {
-    let [surface, floor, bubbles, spray] = FRAME_FILES.map(|p| out.join(out_dir::frame_file(p, k)));
+    let [surface, floor, bubbles, spray, steam] = FRAME_FILES.map(|p| out.join(out_dir::frame_file(p, k)));
     let s = sim.fine_surface();
     let surface_npy = npy::f32_array(&[s.nz, s.nx], s.heights);
     let f = sim.floor();
@@ -132,9 +148,27 @@ fn write_frame(out: &Path, k: usize, sim: &Simulation, buf: &mut Vec<u8>) -> Res
     }
     debug_assert_eq!(buf.len(), drops * SPRAY_RECORD);
     let spray_npy = npy::records(SPRAY_FIELDS, drops, buf);
-    for (path, bytes) in
-        [(&surface, &surface_npy), (&floor, &floor_npy), (&bubbles, &bubbles_npy), (&spray, &spray_npy)]
-    {
+    buf.clear();
+    let parcels = sim.steam().map_or(0, |s| s.len());
+    if let Some(s) = sim.steam() {
+        for i in 0..s.len() {
+            buf.extend_from_slice(&s.id[i].to_le_bytes());
+            for v in
+                [s.x[i], s.y[i], s.z[i], s.vx[i], s.vy[i], s.vz[i], s.radius[i], s.mist[i], s.temperature[i]]
+            {
+                buf.extend_from_slice(&v.to_le_bytes());
+            }
+        }
+    }
+    debug_assert_eq!(buf.len(), parcels * STEAM_RECORD);
+    let steam_npy = npy::records(STEAM_FIELDS, parcels, buf);
+    for (path, bytes) in [
+        (&surface, &surface_npy),
+        (&floor, &floor_npy),
+        (&bubbles, &bubbles_npy),
+        (&spray, &spray_npy),
+        (&steam, &steam_npy),
+    ] {
         output::write_atomic(path, bytes)?;
     }
     Ok(())

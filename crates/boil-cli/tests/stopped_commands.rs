@@ -260,7 +260,7 @@ fn kill_9_of_run_leaves_whole_files_and_force_replaces_them() {
     let frames = out.join("frames");
     let start = Instant::now();
     let count = || std::fs::read_dir(&frames).map(|d| d.flatten().count()).unwrap_or(0);
-    while count() < 16 {
+    while count() < 20 {
         assert!(child.child().try_wait().unwrap().is_none(), "the run ended before it was killed");
         assert!(start.elapsed() < LIMIT, "the run wrote no frames within {LIMIT:?}");
         std::thread::sleep(POLL);
@@ -280,13 +280,15 @@ fn kill_9_of_run_leaves_whole_files_and_force_replaces_them() {
             29
         } else if name.starts_with("spray_") {
             32
+        } else if name.starts_with("steam_") {
+            40
         } else {
             4
         };
         assert_eq!(bytes.len(), npy_promised_len(&bytes, record), "{name} is whole");
         whole += 1;
     }
-    assert!(whole >= 12, "{whole} whole frame files");
+    assert!(whole >= 15, "{whole} whole frame files");
     let again = boil(&["run", "--seconds", "1", "--fps", "2", "--out", o]);
     assert!(String::from_utf8_lossy(&again.stderr).contains("--force"), "a killed run is still a run");
 
@@ -299,7 +301,7 @@ fn kill_9_of_run_leaves_whole_files_and_force_replaces_them() {
         .map(|e| e.file_name().to_string_lossy().into_owned())
         .collect();
     names.sort();
-    assert_eq!(names.len(), 8, "2 frames of 4 files, nothing of the killed run: {names:?}");
+    assert_eq!(names.len(), 10, "2 frames of 5 files, nothing of the killed run: {names:?}");
     assert!(!std::fs::read_dir(&out)
         .unwrap()
         .flatten()

@@ -239,6 +239,11 @@ impl Simulation {
         self.time
     }
 
+    /// The steam parcels over the pot (calibrated model; None in the paper's).
+    pub fn steam(&self) -> Option<&crate::calibrated::steam::Steam> {
+        self.calibrated.as_deref().map(|c| &c.steam)
+    }
+
     /// The spray droplets in the air (calibrated model; None in the paper's).
     pub fn spray(&self) -> Option<&crate::calibrated::spray::Spray> {
         self.calibrated.as_deref().map(|c| &c.spray)
@@ -568,6 +573,7 @@ impl Simulation {
             cal.pop(b.x[i], b.z[i], b.radius[i], cavity, renewal);
             let level = h_c + cal.level.swell as f32;
             cal.spray.burst(b.x[i], level, b.z[i], b.radius[i], b.id[i], step, dt);
+            cal.steam.add_vapour(b.x[i], b.z[i], b.size[i] as f64 * crate::calibrated::VAPOUR_QUANTUM);
         });
         cal.spray_phase(dt, h_c, &self.scene.outline(), cavity);
         st.popped = popped;

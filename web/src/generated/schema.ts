@@ -105,6 +105,8 @@ export interface SceneJson {
     renewal: number;
     /** Most spray droplets in the air at once (calibrated model); 0 throws none. [droplets] Allowed [0, 1000000], default 20000. */
     spray: number;
+    /** Most steam parcels over the pot at once (calibrated model); 0 sends none up. [parcels] Allowed [0, 100000], default 2000. */
+    steam: number;
     /** A rising bubble starts to lift the surface once it is this close below it. [m] Allowed [0, 100], default 0.012. */
     th: number;
     /** Height of the bump a bubble raises at the surface, in bubble radii. [radii] Allowed [0, 10], default 0.6. */
@@ -194,6 +196,7 @@ export type ParamKey =
   | "surface.cavity"
   | "surface.renewal"
   | "surface.spray"
+  | "surface.steam"
   | "surface.th"
   | "surface.bump_height"
   | "surface.bump_radius"

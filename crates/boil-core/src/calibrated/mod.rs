@@ -18,6 +18,8 @@
 //! - [`level`]: the slow level under the ripples, the vapour's swell and
 //!   the plume's dome;
 //! - [`spray`]: the jet and film drops bursts throw, in flight;
+//! - [`steam`]: the vapour that leaves the surface, rising, mixing with the
+//!   room's air and condensing into mist;
 //! - this file: the set-up from the scene, the order of the phases and the
 //!   energy books.
 //!
@@ -35,6 +37,7 @@ pub mod pot;
 pub mod ripples;
 pub mod sites;
 pub mod spray;
+pub mod steam;
 pub mod vapour;
 
 use crate::model::bubbles::{Bubbles, Motion};
@@ -53,6 +56,7 @@ use pot::{FloorHeat, PotFloor};
 use ripples::Ripples;
 use sites::{SiteParams, SiteStep, Sites};
 use spray::{Landing, Spray};
+use steam::Steam;
 use vapour::{Exchange, FreeBubbles, Water};
 
 /// Vapour mass of one quantum \[kg\]: a 2.3 mm bubble at 1 atm holds about
@@ -146,6 +150,8 @@ pub struct Calibrated {
     pub level: Level,
     /// Droplets thrown by bursts, in flight.
     pub spray: Spray,
+    /// The vapour that left the surface, rising and condensing into mist.
+    pub steam: Steam,
     landings: Vec<Landing>,
     /// Saturated liquid at the surface's saturation temperature.
     pub liquid_sat: Liquid,
@@ -266,6 +272,14 @@ impl Calibrated {
             ripples,
             level: Level::new(&outline, depth),
             spray: Spray::new(scene.surface.spray, &liquid_sat, &vapour_surface, scene.seed),
+            steam: Steam::new(
+                &outline,
+                scene.surface.steam,
+                p_surface,
+                pot.t_room as f64,
+                ROOM_HUMIDITY * p_sat(pot.t_room as f64),
+                vapour_surface.t_sat,
+            ),
             landings: Vec::new(),
             liquid,
             floor: floor_heat,
@@ -316,11 +330,13 @@ impl Calibrated {
         self.ripples.renew(renewal as f64 * PI * r as f64 * r as f64);
     }
 
-    /// The spray's step of `dt` \[s\]: droplets fly, and each one that
-    /// lands digs `cavity` times its volume into the surface.
+    /// The spray's and the steam's step of `dt` \[s\]: droplets fly, and
+    /// each one that lands digs `cavity` times its volume into the surface;
+    /// the steam rises.
     pub fn spray_phase(&mut self, dt: f32, h_c: f32, outline: &crate::scene::Outline, cavity: f32) {
         let level = h_c + self.level.swell as f32;
         self.spray.step(dt, level, outline, &mut self.landings);
+        self.steam.step(dt as f64, level);
         for l in &self.landings {
             let volume = cavity * (4.0 / 3.0) * core::f32::consts::PI * l.radius * l.radius * l.radius;
             self.ripples.dig(l.x, l.z, volume, l.radius);

@@ -362,6 +362,16 @@ scene_params! {
             min: 0,
             max: 1_000_000,
         },
+        /// Most steam parcels over the pot at once (calibrated model); 0 sends none up.
+        /// Popped vapour gathers over the surface and rises in parcels that mix with the
+        /// room's air and condense into mist; see docs/model.md#steam.
+        steam: u32 {
+            label: "steam parcels in the air, most",
+            unit: "parcels",
+            default: 2_000,
+            min: 0,
+            max: 100_000,
+        },
         /// A rising bubble starts to lift the surface once it is this close below it.
         /// The paper's threshold depth th.
         th: f32 {
