@@ -8,9 +8,11 @@
 //   Boil_Wall, Boil_Rim wall thickness, wall height above the water [m]
 //   Boil_Gap            height of the pot's base above the hob [m]
 //   Boil_Quality        0 draft, 1 final, 2 final with radiosity
+//   Boil_Steam_On       1 when frames may draw steam (Boil_Steam)
 //   Boil_Burners()      a macro placing a Boil_Burner per heat source
 //   the shot: Boil_Cam_Location, Boil_Cam_Look_At, Boil_Cam_Fov (vertical,
-//   degrees), Boil_Lights(), Boil_Room (0 kitchen, 1 plain) and
+//   degrees), Boil_Lights(), Boil_Steam_Lights() (the same, shadowless),
+//   Boil_Room (0 kitchen, 1 plain) and
 //   Boil_Room_Color, Boil_Fade_Distance and Boil_Fade_Color (the water's
 //   absorption), Boil_Steel_Color, Boil_Steel_Roughness
 // Units are metres, y up, the pot's inner floor is y = 0 and its inner walls
@@ -32,7 +34,8 @@ global_settings {
   assumed_gamma 1.0
   // Beyond 6 levels a frame changes by 0.2 of 255 grey levels on average,
   // for a third more time.
-  max_trace_level #if (Boil_Quality = 0) 5 #else 6 #end
+  // Steam's box is two more surfaces on a ray's way to the water.
+  max_trace_level (#if (Boil_Quality = 0) 5 #else 6 #end + 2 * Boil_Steam_On)
   adc_bailout 1 / 128
   #if (Boil_Quality = 2)
     radiosity {
@@ -134,7 +137,9 @@ Boil_Lights()
     scale 0.011
     translate Boil_Centre
   }
-  finish { ambient 0 diffuse 0.65 specular 0.3 roughness Boil_Steel_Roughness metallic reflection 0 }
+  // Diffuse 0.42: about a quarter of the light back, as the live viewer's
+  // floor; a brighter one read as grey paint through the clear water.
+  finish { ambient 0 diffuse 0.42 specular 0.45 roughness Boil_Steel_Roughness metallic reflection 0 }
 }
 
 // ---- Stove: a dark enamel hob set in a stone counter, cast-iron pan
@@ -207,6 +212,8 @@ union {
     color rgb <0.25, 0.45, 1.0> * 2.5
     fade_distance R
     fade_power 2
+    // Under the pot: no light of it reaches the steam.
+    media_interaction off
   }
 #end
 #macro Boil_Flame_Ring(Cx, Cz, R)
@@ -378,6 +385,38 @@ Boil_Handle(Boil_X0, -1)
       finish { ambient 0 emission 0.15 diffuse 0.6 specular 1.2 roughness 0.01 }
     }
     no_shadow
+  }
+#end
+
+// The steam of a frame: scattering media in the box from Min of extent
+// Size, its density the frame's mist grid (File, a df3 file scaled to its
+// densest cell) and Sigma the extinction there [1/m]. Mist droplets only
+// scatter (white, the same in all directions), so the extinction is all
+// scattering; the steam casts no shadow. It is lit by the shot's lights
+// without their shadows (a light group): a shadow ray from every media
+// sample would cost more than the rest of the frame, and the steam rises
+// above the pot that could shadow it.
+#macro Boil_Steam(File, Min, Size, Sigma)
+  light_group {
+  Boil_Steam_Lights()
+  box {
+    0, 1
+    hollow
+    texture { pigment { color rgbt 1 } finish { ambient 0 diffuse 0 } }
+    interior {
+      media {
+        scattering { 1, rgb Sigma }
+        method 3
+        intervals 1
+        samples #if (Boil_Quality = 0) 3 #else 5 #end
+        density { density_file df3 File interpolate 1 }
+      }
+    }
+    scale Size
+    translate Min
+    no_shadow
+  }
+  global_lights off
   }
 #end
 

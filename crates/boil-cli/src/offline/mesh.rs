@@ -190,6 +190,7 @@ pub(crate) mod tests {
             normals: [0.0, 1.0, 0.0].repeat(n),
             bubbles: Vec::new(),
             spray: Vec::new(),
+            steam: Vec::new(),
         }
     }
 

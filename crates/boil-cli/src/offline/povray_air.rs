@@ -14,7 +14,7 @@
 
 use super::quality::FrameSize;
 use super::shot::Shot;
-use super::snapshot::DropRec;
+use super::snapshot::{DropRec, SteamRec};
 use std::fmt::Write;
 
 /// Smallest drawn droplet diameter \[px\].
@@ -106,4 +106,132 @@ pub fn write_spray(s: &mut String, spray: &[DropRec], pixel: &Pixel) {
             }
         }
     }
+}
+
+/// Radius of the mist's droplets \[m\]: the water condensed in steam is a fog
+/// of droplets a few micrometres across.
+pub const MIST_DROPLET: f64 = 5e-6;
+/// Extinction efficiency of droplets much larger than the wavelength.
+const Q_EXT: f64 = 2.0;
+/// Density of liquid water \[kg/m³\].
+const RHO_WATER: f64 = 1000.0;
+
+/// Extinction of mist per kilogram of condensed water a cubic metre
+/// \[m²/kg\]: droplets of radius a hold 4/3 π a³ ρ_w each and block
+/// Q π a² of light, so σ = 3 Q m / (4 ρ_w a) for a mist density m.
+pub fn mist_extinction() -> f64 {
+    3.0 * Q_EXT / (4.0 * RHO_WATER * MIST_DROPLET)
+}
+
+/// Edge of a steam grid cell \[m\] (at most; see [`STEAM_MAX_CELLS`]).
+const STEAM_CELL: f64 = 0.005;
+/// Most cells along one side of the steam grid.
+const STEAM_MAX_CELLS: usize = 96;
+/// How far a parcel's mist is spread, in parcel radii: a well-mixed
+/// parcel has no sharp edge, and the wider kernel blends neighbours into
+/// one plume.
+const SPREAD: f64 = 1.6;
+/// Mist density under which a parcel is not drawn \[kg/m³\].
+const MIST_VISIBLE: f32 = 1e-5;
+
+/// The steam of a frame as a grid of mist density, for POV-Ray's
+/// `density_file df3`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SteamGrid {
+    /// The grid's lowest corner \[m\].
+    pub min: [f64; 3],
+    /// Its extent \[m\].
+    pub size: [f64; 3],
+    /// Cells along x, y, z.
+    pub n: [usize; 3],
+    /// The densest cell's mist \[kg/m³\] (the file's full scale).
+    pub peak: f64,
+    /// The df3 file: a header of the three counts (16-bit big-endian), then
+    /// one 16-bit big-endian value a cell, x fastest, then y, then z.
+    pub df3: Vec<u8>,
+}
+
+/// Each parcel (with mist) spread over the grid as a smooth ball of
+/// [`SPREAD`] times its radius, (1 − d²/R²)² times the peak that keeps its
+/// mist mass; where parcels overlap their mist adds. `None` without
+/// visible mist.
+pub fn steam_grid(steam: &[SteamRec]) -> Option<SteamGrid> {
+    let live: Vec<&SteamRec> = steam
+        .iter()
+        .filter(|s| {
+            s.mist > MIST_VISIBLE
+                && s.mist.is_finite()
+                && s.radius > 0.0
+                && s.radius.is_finite()
+                && s.p.iter().all(|c| c.is_finite())
+        })
+        .collect();
+    if live.is_empty() {
+        return None;
+    }
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for s in &live {
+        for i in 0..3 {
+            lo[i] = lo[i].min(s.p[i] as f64 - SPREAD * s.radius as f64);
+            hi[i] = hi[i].max(s.p[i] as f64 + SPREAD * s.radius as f64);
+        }
+    }
+    let size = [hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]];
+    let cell = size.iter().fold(STEAM_CELL, |c, &s| c.max(s / STEAM_MAX_CELLS as f64));
+    let n = size.map(|s| ((s / cell).ceil() as usize).clamp(2, STEAM_MAX_CELLS));
+    let step = [size[0] / n[0] as f64, size[1] / n[1] as f64, size[2] / n[2] as f64];
+    let mut rho = vec![0.0f64; n[0] * n[1] * n[2]];
+    // ∫ (1 − d²/r²)² dV over the ball is 8/35 of its volume.
+    const KEEP: f64 = 35.0 / 8.0;
+    for s in &live {
+        let r = SPREAD * s.radius as f64;
+        let peak = KEEP * s.mist as f64 / SPREAD.powi(3);
+        let range = |i: usize| {
+            let a = (((s.p[i] as f64 - r - lo[i]) / step[i]).floor().max(0.0)) as usize;
+            let b = (((s.p[i] as f64 + r - lo[i]) / step[i]).ceil() as usize).min(n[i]);
+            a..b
+        };
+        for iz in range(2) {
+            let dz = lo[2] + (iz as f64 + 0.5) * step[2] - s.p[2] as f64;
+            for iy in range(1) {
+                let dy = lo[1] + (iy as f64 + 0.5) * step[1] - s.p[1] as f64;
+                for ix in range(0) {
+                    let dx = lo[0] + (ix as f64 + 0.5) * step[0] - s.p[0] as f64;
+                    let q = (dx * dx + dy * dy + dz * dz) / (r * r);
+                    if q < 1.0 {
+                        rho[(iz * n[1] + iy) * n[0] + ix] += peak * (1.0 - q) * (1.0 - q);
+                    }
+                }
+            }
+        }
+    }
+    let peak = rho.iter().copied().fold(0.0, f64::max);
+    if peak <= 0.0 {
+        return None;
+    }
+    let mut df3 = Vec::with_capacity(6 + 2 * rho.len());
+    for c in n {
+        df3.extend_from_slice(&(c as u16).to_be_bytes());
+    }
+    for v in rho {
+        df3.extend_from_slice(&((v / peak * 65535.0).round() as u16).to_be_bytes());
+    }
+    Some(SteamGrid { min: lo, size, n, peak, df3 })
+}
+
+/// The steam as one `Boil_Steam` call reading the grid from `file`: its
+/// place and its scattering coefficient at full scale \[1/m\].
+pub fn write_steam(s: &mut String, grid: &SteamGrid, file: &str) {
+    let _ = writeln!(
+        s,
+        "Boil_Steam(\"{file}\", <{:.6}, {:.6}, {:.6}>, <{:.6}, {:.6}, {:.6}>, {:.6})",
+        grid.min[0],
+        grid.min[1],
+        grid.min[2],
+        grid.size[0],
+        grid.size[1],
+        grid.size[2],
+        grid.peak * mist_extinction()
+    );
 }

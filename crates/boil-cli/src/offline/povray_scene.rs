@@ -3,11 +3,11 @@
 //! per-render include (`boil_scene.inc`: this scene's pot, its burners, the
 //! quality and the shot) and
 //! one small file per frame with only what changes: the surface height field,
-//! the bubbles and the spray.
+//! the bubbles, the spray and the steam.
 
 use super::framing::{self, Pot};
 use super::heightfield::{self, HeightImage};
-use super::povray_air::{self, Air};
+use super::povray_air::{self, Pixel, SteamGrid};
 use super::quality::Quality;
 use super::shot::Shot;
 use super::snapshot::Snapshot;
@@ -22,8 +22,9 @@ pub const STATIC_NAME: &str = "boil_static.inc";
 pub const SCENE_NAME: &str = "boil_scene.inc";
 
 /// The per-render include: declarations the static include needs (the
-/// pot, the burners, the shot), then the static include itself.
-pub fn scene_include(scene: &Scene, quality: Quality, shot: &Shot) -> String {
+/// pot, the burners, the quality, whether steam is drawn, the shot), then
+/// the static include itself.
+pub fn scene_include(scene: &Scene, quality: Quality, steam: bool, shot: &Shot) -> String {
     let pot = Pot::of(scene);
     let mut s = String::new();
     let _ = writeln!(s, "// boil: scene {:?}, quality {quality}. Written by `boil render`.", scene.name);
@@ -35,6 +36,7 @@ pub fn scene_include(scene: &Scene, quality: Quality, shot: &Shot) -> String {
     let _ = writeln!(s, "#declare Boil_Rim = {};", pot.rim_above_water());
     let _ = writeln!(s, "#declare Boil_Gap = {};", framing::FLAME_GAP);
     let _ = writeln!(s, "#declare Boil_Quality = {};", quality.sdl_level());
+    let _ = writeln!(s, "#declare Boil_Steam_On = {};", u32::from(steam));
     s.push_str(&burners(&scene.heat_sources));
     s.push_str(&shot.sdl());
     let _ = writeln!(s, "#include \"{STATIC_NAME}\"");
@@ -60,8 +62,15 @@ fn burners(sources: &[HeatSource]) -> String {
 }
 
 /// One frame's scene file, referring to its height image by file name;
-/// `air` says how the spray and steam are drawn.
-pub fn frame_sdl(snap: &Snapshot, height_file: &str, img: &HeightImage, air: &Air) -> String {
+/// `pixel` sizes the spray droplets, and `steam` (the grid and its file
+/// name) is drawn when given.
+pub fn frame_sdl(
+    snap: &Snapshot,
+    height_file: &str,
+    img: &HeightImage,
+    pixel: &Pixel,
+    steam: Option<(&SteamGrid, &str)>,
+) -> String {
     let (scale, tr) = heightfield::placement(snap, img);
     let mut s = String::with_capacity(256 + 48 * snap.bubbles.len());
     s.push_str("#version 3.7;\n");
@@ -74,7 +83,10 @@ pub fn frame_sdl(snap: &Snapshot, height_file: &str, img: &HeightImage, air: &Ai
         scale[0], scale[1], scale[2], tr[0], tr[1], tr[2], box_top
     );
     write_bubbles(&mut s, snap);
-    povray_air::write_spray(&mut s, &snap.spray, &air.pixel);
+    povray_air::write_spray(&mut s, &snap.spray, pixel);
+    if let Some((grid, file)) = steam {
+        povray_air::write_steam(&mut s, grid, file);
+    }
     s
 }
 
@@ -135,6 +147,7 @@ mod tests {
             normals: vec![0.0; 48],
             bubbles: Vec::new(),
             spray: Vec::new(),
+            steam: Vec::new(),
         };
         let img = heightfield::encode(&snap).unwrap();
         let empty = frame_sdl(&snap, "f.png", &img);

@@ -69,6 +69,43 @@ impl FromStr for Quality {
     }
 }
 
+/// Whether the frames draw the steam (`--steam`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SteamOption {
+    /// Scattering media over the pot where its steam holds mist.
+    On,
+    /// No steam.
+    Off,
+}
+
+impl SteamOption {
+    /// Without `--steam`: on at final and radiosity, off at draft.
+    pub fn for_quality(q: Quality) -> SteamOption {
+        if q == Quality::Draft {
+            SteamOption::Off
+        } else {
+            SteamOption::On
+        }
+    }
+
+    /// Whether steam is drawn.
+    pub fn on(self) -> bool {
+        self == SteamOption::On
+    }
+}
+
+impl FromStr for SteamOption {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "on" => Ok(SteamOption::On),
+            "off" => Ok(SteamOption::Off),
+            other => Err(format!("unknown --steam value {other:?}: use on or off")),
+        }
+    }
+}
+
 /// A frame size in pixels, parsed from `WxH`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FrameSize {

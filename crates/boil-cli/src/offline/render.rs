@@ -8,7 +8,8 @@
 
 use super::framing::Pot;
 use super::povray::PovrayJob;
-use super::povray_air::{Air, Pixel};
+use super::povray_air::{self, Air, Pixel};
+use super::quality::SteamOption;
 use super::render_dir::{self, frame_png};
 use super::shot::{self, Shot};
 use super::snapshot::{self, Snapshot};
@@ -50,6 +51,7 @@ pub fn render(args: &RenderArgs) -> Result<()> {
     }
     let scene = crate::scene_arg::load(args.sim.scene.as_deref(), args.sim.seed, args.sim.allow_large)?;
     let shot = load_shot(args, &scene)?;
+    let steam = args.steam.unwrap_or(SteamOption::for_quality(args.quality)).on();
     let povray = tools::find(&tools::POVRAY)?;
     let ffmpeg_exe = tools::find(&tools::FFMPEG)?;
     let clock = FrameClock::new(args.sim.seconds, args.sim.fps, scene.time.dt);
@@ -80,6 +82,7 @@ pub fn render(args: &RenderArgs) -> Result<()> {
         args.quality.name(),
         shot.to_json(),
         args.motion_blur,
+        steam,
     );
     let (pov_dir, owned) = render_dir::open(&frames_dir, &settings, clock.frames, args.force)?;
     child::end_with_signals(format!(
@@ -89,7 +92,7 @@ pub fn render(args: &RenderArgs) -> Result<()> {
     output::write_atomic(&pov_dir.join(povray_scene::STATIC_NAME), povray_scene::STATIC_INC.as_bytes())?;
     output::write_atomic(
         &pov_dir.join(povray_scene::SCENE_NAME),
-        povray_scene::scene_include(&scene, args.quality, &shot).as_bytes(),
+        povray_scene::scene_include(&scene, args.quality, steam, &shot).as_bytes(),
     )?;
 
     let done = (0..clock.frames).filter(|&k| render_dir::is_done(&frames_dir, k)).count();
@@ -107,7 +110,7 @@ pub fn render(args: &RenderArgs) -> Result<()> {
         quality: args.quality,
         threads: (cores / jobs).max(1),
     };
-    let air = Air { pixel: Pixel::of(&shot, args.size), steam: false };
+    let air = Air { pixel: Pixel::of(&shot, args.size), steam };
     let bar = crate::progress::bar(clock.frames as u64, "frames");
     bar.set_position(done as u64);
     bar.reset_eta();
@@ -281,18 +284,23 @@ fn render_frames(
     Ok(t)
 }
 
-/// Writes sub-frame `j` of frame `snap`'s height image and scene file into
+/// Writes sub-frame `j` of frame `snap`'s height image, steam grid (when
+/// `air` draws steam and there is mist) and scene file into
 /// `pov_dir` (sub-frame 0 is the frame); returns the scene's file name.
 fn write_frame(pov_dir: &Path, snap: &Snapshot, j: usize, air: &Air) -> Result<String> {
     let img = heightfield::encode(snap).map_err(Error)?;
     let sub = if j == 0 { String::new() } else { format!("_s{j}") };
     let height = format!("height_{:06}{sub}.png", snap.index);
     output::write_atomic(&pov_dir.join(&height), &img.png)?;
+    let grid = if air.steam { povray_air::steam_grid(&snap.steam) } else { None };
+    let steam = format!("steam_{:06}{sub}.df3", snap.index);
+    if let Some(g) = &grid {
+        output::write_atomic(&pov_dir.join(&steam), &g.df3)?;
+    }
     let scene = format!("frame_{:06}{sub}.pov", snap.index);
-    output::write_atomic(
-        &pov_dir.join(&scene),
-        povray_scene::frame_sdl(snap, &height, &img, air).as_bytes(),
-    )?;
+    let sdl =
+        povray_scene::frame_sdl(snap, &height, &img, &air.pixel, grid.as_ref().map(|g| (g, steam.as_str())));
+    output::write_atomic(&pov_dir.join(&scene), sdl.as_bytes())?;
     Ok(scene)
 }
 

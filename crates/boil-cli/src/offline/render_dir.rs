@@ -4,8 +4,9 @@
 //! `render.json` (what the frames are of, the shot included, and which
 //! files boil writes there), and `pov/` (the POV-Ray files:
 //! `boil_static.inc`, `boil_scene.inc`, `frame_NNNNNN.pov` and its
-//! `height_NNNNNN.png`; with motion blur also each sub-frame's
-//! `frame_NNNNNN_sJ.pov`, `height_NNNNNN_sJ.png` and image `sub_NNNNNN_J.png`).
+//! `height_NNNNNN.png`, with steam `steam_NNNNNN.df3`; with motion blur
+//! also each sub-frame's `frame_NNNNNN_sJ.pov`, `height_NNNNNN_sJ.png`,
+//! `steam_NNNNNN_sJ.df3` and image `sub_NNNNNN_J.png`).
 //! POV-Ray writes each image under a temporary name that is renamed only
 //! once povray has exited successfully, so a frame whose PNG exists is
 //! complete. Run again with the same settings, a render skips those frames.
@@ -47,6 +48,7 @@ pub fn settings(
     quality: &str,
     shot: Value,
     subframes: u16,
+    steam: bool,
 ) -> Value {
     json!({
         "format": FORMAT,
@@ -58,6 +60,7 @@ pub fn settings(
         "quality": quality,
         "shot": shot,
         "motion_blur": {"subframes": subframes, "shutter": super::blur::SHUTTER},
+        "steam": steam,
     })
 }
 
@@ -78,7 +81,11 @@ pub fn written(frames: usize, subframes: u16) -> Written {
     let mut per_frame: Vec<String> = ["frame_{frame:06}.png", UNFINISHED[0], UNFINISHED[1]]
         .into_iter()
         .map(String::from)
-        .chain([format!("{POV}/frame_{{frame:06}}.pov"), format!("{POV}/height_{{frame:06}}.png")])
+        .chain([
+            format!("{POV}/frame_{{frame:06}}.pov"),
+            format!("{POV}/height_{{frame:06}}.png"),
+            format!("{POV}/steam_{{frame:06}}.df3"),
+        ])
         .collect();
     if subframes > 1 {
         for j in 0..subframes {
@@ -87,6 +94,7 @@ pub fn written(frames: usize, subframes: u16) -> Written {
             if j > 0 {
                 per_frame.push(format!("{POV}/frame_{{frame:06}}_s{j}.pov"));
                 per_frame.push(format!("{POV}/height_{{frame:06}}_s{j}.png"));
+                per_frame.push(format!("{POV}/steam_{{frame:06}}_s{j}.df3"));
             }
         }
     }

@@ -398,6 +398,13 @@ impl Shot {
             );
         }
         s.push_str("#end\n");
+        // The same lights without shadows, for the steam alone.
+        s.push_str("#macro Boil_Steam_Lights()\n");
+        for l in &self.lights {
+            let col = l.color.map(|x| x * l.intensity);
+            let _ = writeln!(s, "  light_source {{ {} color rgb {} shadowless }}", v(l.position), v(col));
+        }
+        s.push_str("#end\n");
         match &self.environment {
             Environment::Kitchen => {
                 s.push_str("#declare Boil_Room = 0;\n#declare Boil_Room_Color = <0, 0, 0>;\n")

@@ -36,6 +36,21 @@ pub struct DropRec {
     pub id: u32,
 }
 
+/// One steam parcel in a snapshot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SteamRec {
+    /// Centre \[m\].
+    pub p: [f32; 3],
+    /// Velocity \[m/s\].
+    pub v: [f32; 3],
+    /// Radius of the parcel \[m\].
+    pub radius: f32,
+    /// Condensed water per volume \[kg/m³\]: 0 is invisible.
+    pub mist: f32,
+    /// Stable identity.
+    pub id: u32,
+}
+
 /// The state of the simulation at one output frame.
 #[derive(Clone, Debug)]
 pub struct Snapshot {
@@ -66,6 +81,8 @@ pub struct Snapshot {
     pub bubbles: Vec<BubbleRec>,
     /// Spray droplets in the air, in the order thrown (by id).
     pub spray: Vec<DropRec>,
+    /// Steam parcels over the pot, in the order sent up (by id).
+    pub steam: Vec<SteamRec>,
 }
 
 impl Snapshot {
@@ -98,6 +115,20 @@ impl Snapshot {
                     .collect()
             })
             .unwrap_or_default();
+        let steam = sim
+            .steam()
+            .map(|t| {
+                (0..t.len())
+                    .map(|i| SteamRec {
+                        p: [t.x[i], t.y[i], t.z[i]],
+                        v: [t.vx[i], t.vy[i], t.vz[i]],
+                        radius: t.radius[i],
+                        mist: t.mist[i],
+                        id: t.id[i],
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
         let mut normals = s.normals.map(|n| n.to_vec()).unwrap_or_default();
         fix_normals(&mut normals, s.nx * s.nz);
         Snapshot {
@@ -113,6 +144,7 @@ impl Snapshot {
             normals,
             bubbles,
             spray,
+            steam,
         }
     }
 
