@@ -235,3 +235,102 @@ pub fn write_steam(s: &mut String, grid: &SteamGrid, file: &str) {
         grid.peak * mist_extinction()
     );
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A camera 1 m from the origin whose pixel is 1 mm there.
+    fn pixel() -> Pixel {
+        Pixel { eye: [0.0, 0.0, -1.0], angle: 1e-3 }
+    }
+
+    fn drop(id: u32, y: f32, radius: f32) -> DropRec {
+        DropRec { p: [0.0, y, 0.0], v: [0.0, 1.0, 0.0], radius, id }
+    }
+
+    /// The spheres of each `Boil_Spray` call: (x, y, z, r) and the opacity.
+    fn spray_spheres(s: &str) -> Vec<([f64; 4], f64)> {
+        let mut out = Vec::new();
+        let mut group = Vec::new();
+        for l in s.lines() {
+            let l = l.strip_prefix("Boil_Spray(union {").unwrap_or(l);
+            let l = l.strip_prefix("Boil_Spray(").unwrap_or(l);
+            if let Some(sp) = l.strip_prefix("sphere{<") {
+                let (body, rest) = sp.split_once('}').unwrap();
+                let v: Vec<f64> = body.replace('>', "").split(',').map(|x| x.parse().unwrap()).collect();
+                group.push([v[0], v[1], v[2], v[3]]);
+                if let Some(a) = rest.strip_prefix(", ") {
+                    let a: f64 = a.trim_end_matches(')').parse().unwrap();
+                    out.extend(group.drain(..).map(|g| (g, a)));
+                }
+            } else if let Some(a) = l.strip_prefix("}, ") {
+                let a: f64 = a.trim_end_matches(')').parse().unwrap();
+                out.extend(group.drain(..).map(|g| (g, a)));
+            }
+        }
+        assert!(group.is_empty(), "a union left open:\n{s}");
+        out
+    }
+
+    #[test]
+    fn each_visible_droplet_is_one_sphere_at_least_a_pixel_across() {
+        // At 1 m a pixel is 1 mm: the smallest drawn radius is 0.5 mm.
+        let spray = [
+            drop(0, 0.0, 0.8e-3),  // resolved: drawn as it is, opaque
+            drop(1, 0.0, 0.25e-3), // a quarter of its disc
+            drop(2, 0.0, 0.1e-3),  // 1/25 of it: left out
+            drop(3, 0.0, 0.5e-3),
+            drop(4, 0.0, f32::NAN),
+        ];
+        let mut s = String::new();
+        write_spray(&mut s, &spray, &pixel());
+        let spheres = spray_spheres(&s);
+        assert_eq!(spheres.len(), 3, "{s}");
+        let find = |r: f64| spheres.iter().find(|(g, _)| (g[3] - r).abs() < 1e-7).copied();
+        assert_eq!(find(0.8e-3).map(|x| x.1), Some(1.0));
+        // Drop 3 is also drawn at 0.5 mm, opaque; drop 1 at 0.5 mm, 1/4.
+        let half: Vec<f64> =
+            spheres.iter().filter(|(g, _)| (g[3] - 0.5e-3).abs() < 1e-7).map(|x| x.1).collect();
+        assert_eq!(half.len(), 2, "{s}");
+        assert!(half.contains(&1.0) && half.contains(&0.25), "{half:?}");
+        // Farther away a pixel is larger: the same droplet is drawn larger
+        // and fainter.
+        let mut far = String::new();
+        write_spray(&mut far, &[drop(0, 0.0, 0.5e-3)], &Pixel { eye: [0.0, 0.0, -2.0], angle: 1e-3 });
+        assert_eq!(far.trim(), "Boil_Spray(sphere{<0.000000,0.000000,0.000000>,0.0010000}, 0.25)");
+        let mut none = String::new();
+        write_spray(&mut none, &[], &pixel());
+        assert!(none.is_empty());
+    }
+
+    fn parcel(x: f32, mist: f32) -> SteamRec {
+        SteamRec { p: [x, 0.3, 0.1], v: [0.0, 0.2, 0.0], radius: 0.03, mist, id: 0 }
+    }
+
+    #[test]
+    fn the_steam_grid_keeps_the_mist_and_is_absent_without_it() {
+        assert!(steam_grid(&[]).is_none());
+        assert!(steam_grid(&[parcel(0.1, 0.0)]).is_none(), "a parcel of clear vapour is invisible");
+        let steam = [parcel(0.08, 2e-3), parcel(0.12, 1e-3), parcel(0.3, 0.0)];
+        let g = steam_grid(&steam).unwrap();
+        let cells = g.n[0] * g.n[1] * g.n[2];
+        assert_eq!(g.df3.len(), 6 + 2 * cells);
+        let header: Vec<usize> =
+            g.df3[..6].chunks(2).map(|c| u16::from_be_bytes([c[0], c[1]]) as usize).collect();
+        assert_eq!(header, g.n.to_vec());
+        // The clear parcel does not widen the grid.
+        assert!(g.min[0] + g.size[0] < 0.12 + 0.03 * SPREAD + 1e-6, "{g:?}");
+        // Mist mass: the grid's sum times the cell volume, against Σ m V.
+        let cell = g.size[0] * g.size[1] * g.size[2] / cells as f64;
+        let sum: f64 = g.df3[6..].chunks(2).map(|c| u16::from_be_bytes([c[0], c[1]]) as f64 / 65535.0).sum();
+        let mass = sum * g.peak * cell;
+        let want = (2e-3 + 1e-3) * 4.0 / 3.0 * std::f64::consts::PI * 0.03f64.powi(3);
+        assert!((mass / want - 1.0).abs() < 0.05, "mist {mass} kg, parcels hold {want} kg");
+        let mut s = String::new();
+        write_steam(&mut s, &g, "steam_000001.df3");
+        assert!(s.starts_with("Boil_Steam(\"steam_000001.df3\", <"), "{s}");
+        // 5 µm droplets: 300 m²/kg.
+        assert!((mist_extinction() - 300.0).abs() < 1e-9);
+    }
+}

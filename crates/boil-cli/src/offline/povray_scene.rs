@@ -116,7 +116,7 @@ fn write_bubbles(s: &mut String, snap: &Snapshot) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::offline::snapshot::BubbleRec;
+    use crate::offline::snapshot::{BubbleRec, DropRec, SteamRec};
 
     #[test]
     fn each_heat_source_gets_a_burner_of_its_shape() {
@@ -150,13 +150,25 @@ mod tests {
             steam: Vec::new(),
         };
         let img = heightfield::encode(&snap).unwrap();
-        let empty = frame_sdl(&snap, "f.png", &img);
+        let pixel = Pixel { eye: [0.1, 0.3, -0.4], angle: 1e-3 };
+        let empty = frame_sdl(&snap, "f.png", &img, &pixel, None);
         assert!(empty.contains("Boil_Water(\"f.png\"") && !empty.contains("sphere"));
+        assert!(!empty.contains("Boil_Spray") && !empty.contains("Boil_Steam"));
         let b =
             BubbleRec { p: [0.1, 0.05, 0.1], v: [0.0, 0.25, 0.0], radius: 0.002, size: 3, phase: 1, id: 0 };
         snap.bubbles = vec![b, BubbleRec { id: 1, ..b }];
-        let two = frame_sdl(&snap, "f.png", &img);
+        let two = frame_sdl(&snap, "f.png", &img, &pixel, None);
         assert_eq!(two.matches("sphere{").count(), 2);
         assert!(two.contains("Boil_Bubbles(union {") && two.starts_with("#version 3.7;\n// boil: frame 3"));
+        // Droplets and steam follow the bubbles.
+        let d = DropRec { p: [0.1, 0.15, 0.1], v: [0.0; 3], radius: 3e-4, id: 0 };
+        snap.spray = vec![d, DropRec { id: 1, p: [0.12, 0.2, 0.1], ..d }];
+        snap.steam = vec![SteamRec { p: [0.1, 0.2, 0.1], v: [0.0; 3], radius: 0.02, mist: 1e-3, id: 0 }];
+        let grid = povray_air::steam_grid(&snap.steam).unwrap();
+        let all = frame_sdl(&snap, "f.png", &img, &pixel, Some((&grid, "s.df3")));
+        assert_eq!(all.matches("sphere{").count(), 4, "{all}");
+        assert_eq!(all.matches("Boil_Steam(\"s.df3\"").count(), 1, "{all}");
+        let no_steam = frame_sdl(&snap, "f.png", &img, &pixel, None);
+        assert!(!no_steam.contains("Boil_Steam") && no_steam.contains("Boil_Spray("));
     }
 }

@@ -167,4 +167,17 @@ mod tests {
         let e = "best".parse::<Quality>().unwrap_err();
         assert!(e.contains("best") && e.contains(QUALITY_NAMES), "{e}");
     }
+
+    #[test]
+    fn steam_is_on_or_off_and_on_by_default_except_at_draft() {
+        assert_eq!("on".parse::<SteamOption>(), Ok(SteamOption::On));
+        assert_eq!("off".parse::<SteamOption>(), Ok(SteamOption::Off));
+        let e = "yes".parse::<SteamOption>().unwrap_err();
+        assert!(e.contains("\"yes\"") && e.contains("on or off"), "{e}");
+        assert!(!SteamOption::for_quality(Quality::Draft).on());
+        assert!(
+            SteamOption::for_quality(Quality::Final).on()
+                && SteamOption::for_quality(Quality::Radiosity).on()
+        );
+    }
 }

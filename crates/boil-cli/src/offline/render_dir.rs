@@ -217,7 +217,7 @@ mod tests {
     #[test]
     fn same_settings_resume_other_settings_need_force() {
         let d = tmp("resume");
-        let a = settings("seed = 1", 24.0, 0.0, "160x120", "draft", Value::Null, 1);
+        let a = settings("seed = 1", 24.0, 0.0, "160x120", "draft", Value::Null, 1, false);
         open(&d, &a, 2, false).unwrap();
         fs::write(d.join(frame_png(0)), b"png").unwrap();
         fs::write(d.join(partial_png(1)), b"half").unwrap();
@@ -226,7 +226,7 @@ mod tests {
         assert!(!d.join(partial_png(1)).exists(), "half-written frames are removed");
         assert!(!d.join("frame_000001.partial.pov-state").exists(), "and povray's state files");
         assert!(is_done(&d, 0) && !is_done(&d, 1));
-        let b = settings("seed = 1", 30.0, 0.0, "160x120", "draft", Value::Null, 1);
+        let b = settings("seed = 1", 30.0, 0.0, "160x120", "draft", Value::Null, 1, false);
         let e = open(&d, &b, 2, false).unwrap_err().0;
         assert!(e.contains("different fps") && e.contains("--force"), "{e}");
         let (_, owned) = open(&d, &b, 2, true).unwrap();
@@ -240,7 +240,7 @@ mod tests {
         let d = tmp("foreign");
         fs::create_dir_all(&d).unwrap();
         fs::write(d.join("holiday.jpg"), b"x").unwrap();
-        let e = open(&d, &settings("", 24.0, 0.0, "", "", Value::Null, 1), 1, true).unwrap_err().0;
+        let e = open(&d, &settings("", 24.0, 0.0, "", "", Value::Null, 1, false), 1, true).unwrap_err().0;
         assert!(e.contains("not a boil frames folder"), "{e}");
         fs::remove_dir_all(&d).unwrap();
     }
@@ -248,13 +248,13 @@ mod tests {
     #[test]
     fn force_and_cleanup_never_delete_files_boil_did_not_write() {
         let d = tmp("mixed");
-        let a = settings("seed = 1", 24.0, 0.0, "160x120", "draft", Value::Null, 1);
+        let a = settings("seed = 1", 24.0, 0.0, "160x120", "draft", Value::Null, 1, false);
         open(&d, &a, 3, false).unwrap();
         fs::write(d.join(frame_png(0)), b"png").unwrap();
         fs::write(d.join("pov/frame_000000.pov"), b"pov").unwrap();
         fs::write(d.join("frame_final_poster.png"), b"mine").unwrap();
         fs::write(d.join("pov/my.pov"), b"mine").unwrap();
-        let b = settings("seed = 2", 24.0, 0.0, "160x120", "draft", Value::Null, 1);
+        let b = settings("seed = 2", 24.0, 0.0, "160x120", "draft", Value::Null, 1, false);
         let e = open(&d, &b, 3, true).unwrap_err().0;
         assert!(e.contains("frame_final_poster.png") && e.contains("pov/my.pov"), "{e}");
         assert!(is_done(&d, 0) && d.join("pov/frame_000000.pov").exists(), "a refusal deletes nothing");
