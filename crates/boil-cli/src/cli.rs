@@ -177,11 +177,11 @@ pub struct RenderArgs {
     /// plus radiosity, about 2.5× the time of final).
     #[arg(long, default_value = "final")]
     pub quality: Quality,
-    /// Draw the steam over the pot as scattering media: on or off (default:
-    /// on at final and radiosity, off at draft; see docs/benchmarks.md for
-    /// its cost). The paper's model has no steam.
-    #[arg(long, value_name = "on|off")]
-    pub steam: Option<SteamOption>,
+    /// Draw the steam over the pot as scattering media: on or off (it
+    /// costs about as much again as the rest of a frame; see
+    /// docs/benchmarks.md). The paper's model has no steam.
+    #[arg(long, value_name = "on|off", default_value = "off")]
+    pub steam: SteamOption,
     /// The MP4 file to write.
     #[arg(long, short, default_value = "out/render.mp4")]
     pub out: PathBuf,

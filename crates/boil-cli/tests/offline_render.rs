@@ -121,16 +121,89 @@ fn a_tiny_frame_shows_pot_water_and_bubbles_where_they_belong() {
 
     // Every bubble in the frame file is a sphere inside the water.
     let pov = std::fs::read_to_string(dir.join("boiling_frames/pov/frame_000000.pov")).unwrap();
-    let spheres: Vec<Vec<f64>> = pov
-        .lines()
-        .filter_map(|l| l.strip_prefix("sphere{<"))
-        .map(|l| l.replace(['>', '}'], "").split(',').map(|v| v.trim().parse().unwrap()).collect())
-        .collect();
+    let spheres = spheres_of(&pov, "Boil_Bubbles(");
     assert!(spheres.len() > 10, "a boiling pot at 2 s has bubbles, got {}", spheres.len());
     for s in &spheres {
         assert!(s[0] >= 0.0 && s[0] <= W && s[2] >= 0.0 && s[2] <= L, "bubble outside the pot: {s:?}");
         assert!(s[1] >= 0.0 && s[1] < DEPTH && s[3] > 0.0 && s[3] < 0.02, "bubble not in the water: {s:?}");
     }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The spheres (x, y, z, r) of the frame file's calls of `call`, one
+/// sphere a line.
+fn spheres_of(pov: &str, call: &str) -> Vec<Vec<f64>> {
+    let mut inside = false;
+    let mut out = Vec::new();
+    for l in pov.lines() {
+        let started = l.starts_with(call);
+        inside |= started;
+        let l = l.strip_prefix(call).unwrap_or(l);
+        let l = l.strip_prefix("union {").unwrap_or(l);
+        if inside {
+            if let Some(sp) = l.strip_prefix("sphere{<") {
+                let body = &sp[..sp.find('}').unwrap()];
+                out.push(body.replace('>', "").split(',').map(|v| v.trim().parse().unwrap()).collect());
+            }
+        }
+        if l.starts_with('}') || (started && l.ends_with(')')) {
+            inside = false;
+        }
+    }
+    out
+}
+
+#[test]
+fn spray_is_one_speck_a_droplet_and_steam_media_only_when_asked() {
+    require("povray", "povray");
+    require("ffmpeg", "ffmpeg");
+    let dir = scratch("air");
+    let render = |name: &str, steam: &str| {
+        let frames = dir.join(name);
+        let out = dir.join(format!("{name}.mp4"));
+        boil_ok(&[
+            "render",
+            "--seconds",
+            "0.1",
+            "--fps",
+            "10",
+            "--start",
+            "3",
+            "--size",
+            "320x240",
+            "--quality",
+            "draft",
+            "--steam",
+            steam,
+            "-o",
+            out.to_str().unwrap(),
+            "--keep-frames",
+            frames.to_str().unwrap(),
+        ]);
+        let pov = std::fs::read_to_string(frames.join("pov/frame_000000.pov")).unwrap();
+        (pov, frames)
+    };
+    let (with, frames) = render("on", "on");
+    // At a rolling boil there is spray in the air: each drawn droplet a
+    // sphere above the water (or beside the pot, falling), at least half a
+    // pixel in radius (a pixel here is about 1 mm at the pot) and no larger
+    // than a jet drop drawn that large.
+    let drops = spheres_of(&with, "Boil_Spray(");
+    assert!(drops.len() > 20, "spray at 3 s: {} droplets drawn", drops.len());
+    for d in &drops {
+        let in_pot = d[0] > 0.0 && d[0] < W && d[2] > 0.0 && d[2] < L;
+        assert!(!in_pot || d[1] > DEPTH - 0.01, "a droplet under the water: {d:?}");
+        assert!(d[3] > 2e-4 && d[3] < 3e-3, "droplet radius {} m", d[3]);
+    }
+    // One steam box reading this frame's grid, which exists.
+    assert_eq!(with.matches("Boil_Steam(").count(), 1, "one steam box");
+    let grid = std::fs::read(frames.join("pov/steam_000000.df3")).unwrap();
+    let n: Vec<usize> = grid[..6].chunks(2).map(|c| u16::from_be_bytes([c[0], c[1]]) as usize).collect();
+    assert_eq!(grid.len(), 6 + 2 * n[0] * n[1] * n[2], "df3 of {n:?} cells");
+    // Without steam: the same droplets, no media and no grid.
+    let (without, frames_off) = render("off", "off");
+    assert!(!without.contains("Boil_Steam(") && !frames_off.join("pov/steam_000000.df3").exists());
+    assert_eq!(spheres_of(&without, "Boil_Spray("), drops);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -237,6 +310,9 @@ fn failures_name_the_problem() {
     let bad_quality = boil(&["render", "--quality", "best", "-o", o]);
     let msg = String::from_utf8_lossy(&bad_quality.stderr);
     assert!(msg.contains("best") && msg.contains("draft, final, radiosity"), "{msg}");
+    let bad_steam = boil(&["render", "--steam", "thick", "-o", o]);
+    let msg = String::from_utf8_lossy(&bad_steam.stderr);
+    assert!(!bad_steam.status.success() && msg.contains("thick") && msg.contains("on or off"), "{msg}");
 
     // No povray on PATH: the message says how to install it.
     let missing = boil_with_env(&["render", "-o", o], &[("PATH", "")]);

@@ -9,8 +9,8 @@
 //! and a smaller one as a fainter speck. A droplet covering less than
 //! [`MIN_SHARE`] of its drawn disc is not drawn at all: it would change its
 //! pixel by a few grey levels, and each droplet costs every ray through the
-//! spray a few more bounding tests (at 640 × 480 this leaves out the film
-//! drops, under about 80 µm in radius; see docs/benchmarks.md).
+//! spray a few more bounding tests (at 640 × 480 this draws only jet drops
+//! over about 0.15 mm in radius; see docs/benchmarks.md).
 
 use super::quality::FrameSize;
 use super::shot::Shot;
@@ -21,9 +21,9 @@ use std::fmt::Write;
 pub const MIN_PIXELS: f64 = 1.0;
 /// The opacities droplets are sorted into, one union each (a texture per
 /// droplet would cost POV-Ray a texture per object).
-const OPACITY: [f64; 4] = [1.0, 0.5, 0.25, 0.125];
+const OPACITY: [f64; 3] = [1.0, 0.5, 0.25];
 /// Smallest share of its drawn disc a droplet must cover to be drawn.
-pub const MIN_SHARE: f64 = 1.0 / 16.0;
+pub const MIN_SHARE: f64 = 1.0 / 5.0;
 
 /// How large one pixel is in the scene: the camera and the angle one pixel
 /// subtends.
@@ -279,7 +279,7 @@ mod tests {
         let spray = [
             drop(0, 0.0, 0.8e-3),  // resolved: drawn as it is, opaque
             drop(1, 0.0, 0.25e-3), // a quarter of its disc
-            drop(2, 0.0, 0.1e-3),  // 1/25 of it: left out
+            drop(2, 0.0, 0.2e-3),  // 4/25 of it: left out
             drop(3, 0.0, 0.5e-3),
             drop(4, 0.0, f32::NAN),
         ];

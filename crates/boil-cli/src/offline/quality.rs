@@ -79,15 +79,6 @@ pub enum SteamOption {
 }
 
 impl SteamOption {
-    /// Without `--steam`: on at final and radiosity, off at draft.
-    pub fn for_quality(q: Quality) -> SteamOption {
-        if q == Quality::Draft {
-            SteamOption::Off
-        } else {
-            SteamOption::On
-        }
-    }
-
     /// Whether steam is drawn.
     pub fn on(self) -> bool {
         self == SteamOption::On
@@ -169,7 +160,7 @@ mod tests {
     }
 
     #[test]
-    fn steam_is_on_or_off_and_on_by_default_except_at_draft() {
+    fn steam_is_on_or_off() {
         assert_eq!("on".parse::<SteamOption>(), Ok(SteamOption::On));
         assert_eq!("off".parse::<SteamOption>(), Ok(SteamOption::Off));
         let e = "yes".parse::<SteamOption>().unwrap_err();

@@ -9,7 +9,6 @@
 use super::framing::Pot;
 use super::povray::PovrayJob;
 use super::povray_air::{self, Air, Pixel};
-use super::quality::SteamOption;
 use super::render_dir::{self, frame_png};
 use super::shot::{self, Shot};
 use super::snapshot::{self, Snapshot};
@@ -51,7 +50,7 @@ pub fn render(args: &RenderArgs) -> Result<()> {
     }
     let scene = crate::scene_arg::load(args.sim.scene.as_deref(), args.sim.seed, args.sim.allow_large)?;
     let shot = load_shot(args, &scene)?;
-    let steam = args.steam.unwrap_or(SteamOption::for_quality(args.quality)).on();
+    let steam = args.steam.on();
     let povray = tools::find(&tools::POVRAY)?;
     let ffmpeg_exe = tools::find(&tools::FFMPEG)?;
     let clock = FrameClock::new(args.sim.seconds, args.sim.fps, scene.time.dt);
