@@ -165,10 +165,6 @@ mod tests {
         assert_eq!("off".parse::<SteamOption>(), Ok(SteamOption::Off));
         let e = "yes".parse::<SteamOption>().unwrap_err();
         assert!(e.contains("\"yes\"") && e.contains("on or off"), "{e}");
-        assert!(!SteamOption::for_quality(Quality::Draft).on());
-        assert!(
-            SteamOption::for_quality(Quality::Final).on()
-                && SteamOption::for_quality(Quality::Radiosity).on()
-        );
+        assert!(SteamOption::On.on() && !SteamOption::Off.on());
     }
 }

@@ -40,6 +40,7 @@ pub const FRAME_PATTERN: &str = "frame_%06d.png";
 
 /// What the frames in a folder depend on: a frame can be reused only when
 /// every one of these is the same.
+#[allow(clippy::too_many_arguments)]
 pub fn settings(
     scene_toml: &str,
     fps: f64,
