@@ -25,7 +25,12 @@ fn a_pebble_launches_one_wave_that_moves_the_surface() {
 
 #[test]
 fn pebbles_outside_the_water_or_of_no_size_are_refused() {
-    for scene in [paper(), Scene::default()] {
+    for mut scene in [paper(), Scene::default()] {
+        // No heat: the calibrated plume would lift the level's dome.
+        scene.heat_sources.clear();
+        // A corner of the square around a round pot is outside its wall.
+        let round = scene.outline().is_round();
+        assert_eq!(Simulation::new(scene.clone()).unwrap().drop_pebble(0.01, 0.01, 300), !round);
         let mut sim = Simulation::new(scene).unwrap();
         assert!(!sim.drop_pebble(-0.01, 0.1, 300));
         assert!(!sim.drop_pebble(0.1, 0.5, 300));
