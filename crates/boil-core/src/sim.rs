@@ -413,6 +413,7 @@ impl Simulation {
         // first, in the waves' phase).
         if let Some(cal) = self.calibrated.as_deref_mut() {
             cal.ripples.set_dt(dt as f64);
+            cal.ripples.set_exposure(self.scene.surface.shutter as f64 * dt as f64);
             cal.ripples.step();
             cal.level.step(dt as f64, &self.bubbles, &cal.liquid, cal.water.plume_speed);
         }
@@ -595,7 +596,7 @@ impl Simulation {
 
     fn surface_phases(&mut self, st: &mut StepStats, clock: &mut Stopwatch) {
         if let Some(cal) = self.calibrated.as_deref() {
-            self.heights.copy_from_slice(cal.ripples.heights());
+            self.heights.copy_from_slice(cal.ripples.shown());
             cal.level.add_to(&mut self.heights, self.grid.nx, self.grid.nz);
         } else {
             self.heights.fill(0.0);

@@ -116,6 +116,11 @@ pub struct Ripples {
     wall: Option<Vec<bool>>,
     /// Scratch of the wall: the rates at the nodes.
     node_rates: Vec<f32>,
+    /// The shutter: exposure \[s\] and each mode's weight sinc(ω T / 2).
+    exposure: f64,
+    shutter: Vec<f32>,
+    /// The heights averaged over the exposure (the heights when it is 0).
+    shown: Vec<f32>,
 }
 
 impl Ripples {
@@ -163,6 +168,9 @@ impl Ripples {
             heights: vec![0.0; n],
             wall: None,
             node_rates: Vec::new(),
+            exposure: 0.0,
+            shutter: Vec::new(),
+            shown: Vec::new(),
         };
         r.set_dt(dt);
         Ok(r)
@@ -207,6 +215,64 @@ impl Ripples {
         let m = self.medium;
         for (c, &k) in self.coef.iter_mut().zip(&self.k) {
             *c = propagator(m.omega_squared(k), m.damping(k), dt).map(|v| v as f32);
+        }
+    }
+
+    /// Sets the shutter: [`Ripples::shown`] is then the heights averaged
+    /// over `exposure` \[s\] centred on the step's end (0: the heights
+    /// themselves). An oscillating mode averaged over T keeps sinc(ω T / 2)
+    /// of its amplitude and its phase, so the average is one weight per
+    /// mode and one more inverse transform: ripples faster than the
+    /// exposure blur instead of aliasing into flicker between frames.
+    pub fn set_exposure(&mut self, exposure: f64) {
+        let exposure = if exposure.is_finite() { exposure.max(0.0) } else { 0.0 };
+        if exposure == self.exposure && (exposure == 0.0 || !self.shutter.is_empty()) {
+            return;
+        }
+        self.exposure = exposure;
+        if exposure == 0.0 {
+            self.shutter.clear();
+            self.shown.clear();
+            return;
+        }
+        let m = self.medium;
+        self.shutter = self
+            .k
+            .iter()
+            .map(|&k| {
+                let gamma = m.damping(k);
+                let wd2 = m.omega_squared(k) - gamma * gamma;
+                let u = 0.5 * exposure * libm::sqrt(wd2.max(0.0));
+                (if u > 1e-6 { libm::sin(u) / u } else { 1.0 }) as f32
+            })
+            .collect();
+        self.shown = vec![0.0; self.heights.len()];
+    }
+
+    /// The heights as a camera with the shutter of [`Ripples::set_exposure`]
+    /// sees them \[m\] (the heights when the exposure is 0).
+    pub fn shown(&self) -> &[f32] {
+        if self.shutter.is_empty() {
+            &self.heights
+        } else {
+            &self.shown
+        }
+    }
+
+    fn expose(&mut self) {
+        if self.shutter.is_empty() {
+            return;
+        }
+        for ((k, &e), &w) in self.kicks.iter_mut().zip(&self.eta).zip(&self.shutter) {
+            *k = e * w;
+        }
+        self.dct.inverse(&self.kicks, &mut self.shown);
+        if let Some(wall) = &self.wall {
+            for (h, &wet) in self.shown.iter_mut().zip(wall) {
+                if !wet {
+                    *h = 0.0;
+                }
+            }
         }
     }
 
@@ -295,6 +361,7 @@ impl Ripples {
             keep_inside(&mut self.node_rates, wall);
             self.dct.forward(&self.heights, &mut self.eta);
             self.dct.forward(&self.node_rates, &mut self.rate);
+            self.expose();
             return;
         }
         if self.splat_any {
@@ -308,6 +375,7 @@ impl Ripples {
             self.splat_any = false;
         }
         self.dct.inverse(&self.eta, &mut self.heights);
+        self.expose();
     }
 
     /// Displacement \[m\] of node `(ix, iz)` at `iz * nx + ix`.

@@ -17,7 +17,8 @@
 //! relaxation time (a scale: the largest jet drops fly at Reynolds numbers
 //! of a few hundred, where drag is larger). Every draw comes from the
 //! bursting bubble's id and the step, so the spray does not depend on the
-//! thread count or the order bursts are found in; the droplets are kept in
+//! thread count or the order bursts are found in (and the sines are
+//! `libm`'s, the same bits natively and in WebAssembly); the droplets are kept in
 //! the order they were thrown, and dropped ones are removed keeping it.
 
 use crate::physics::water::{capillary_length, Liquid, Vapour};
@@ -142,7 +143,7 @@ impl Spray {
                 let tilt = rng.range_f32(20.0, 70.0).to_radians();
                 let azimuth = core::f32::consts::TAU * rng.next_f32();
                 // From the cap's rim: a ring of radius R around the centre.
-                let (s, c) = (azimuth.sin(), azimuth.cos());
+                let (s, c) = (libm::sinf(azimuth), libm::cosf(azimuth));
                 self.throw(x + r * c, level, z + r * s, size, speed, tilt, azimuth, dt);
             }
         }
@@ -156,13 +157,13 @@ impl Spray {
         }
         let d = 2.0 * radius as f64;
         let tau = self.rho_l * d * d / (18.0 * MU_AIR);
-        let (h, v) = (speed * tilt.sin(), speed * tilt.cos());
+        let (h, v) = (speed * libm::sinf(tilt), speed * libm::cosf(tilt));
         self.x.push(x);
         self.y.push(y);
         self.z.push(z);
-        self.vx.push(h * azimuth.cos());
+        self.vx.push(h * libm::cosf(azimuth));
         self.vy.push(v);
-        self.vz.push(h * azimuth.sin());
+        self.vz.push(h * libm::sinf(azimuth));
         self.radius.push(radius);
         self.id.push(self.next_id);
         self.keep.push(libm::exp(-(dt as f64) / tau) as f32);

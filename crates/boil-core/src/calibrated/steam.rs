@@ -179,9 +179,11 @@ impl Steam {
             let mut t = self.temperature[i] as f64;
             let (volume, r) = self.size(m_a, m_v, t);
             let rho = (m_a + m_v + m_l) / volume;
-            let speed =
-                ((self.vx[i] as f64).powi(2) + (self.vy[i] as f64).powi(2) + (self.vz[i] as f64).powi(2))
-                    .sqrt();
+            let speed = {
+                let (a, b, c) = (self.vx[i] as f64, self.vy[i] as f64, self.vz[i] as f64);
+                a * a + b * b + c * c
+            }
+            .sqrt();
             // Entrainment: the mass taken in this step, at most the parcel's own.
             let total = m_a + m_v + m_l;
             let taken = (ENTRAINMENT * 4.0 * core::f64::consts::PI * r * r * rho_room * speed.max(0.05) * dt)
@@ -200,7 +202,7 @@ impl Steam {
             // Momentum: the taken air arrives at rest.
             let keep = total / (total + taken);
             let buoyancy = G * (rho_room - (m_a + m_v + m_l) / volume) / rho;
-            let f = (-dt / TAU_DRAG).exp();
+            let f = libm::exp(-dt / TAU_DRAG);
             let drift = buoyancy * TAU_DRAG;
             let vy = ((self.vy[i] as f64 * keep - drift) * f + drift) as f32;
             let (vx, vz) = ((self.vx[i] as f64 * keep * f) as f32, (self.vz[i] as f64 * keep * f) as f32);

@@ -57,7 +57,7 @@ impl Outline {
     pub fn area(&self) -> f64 {
         match self.shape {
             PotShape::Box => self.width as f64 * self.length as f64,
-            PotShape::Round => core::f64::consts::PI * (self.radius() as f64).powi(2),
+            PotShape::Round => core::f64::consts::PI * self.radius() as f64 * self.radius() as f64,
         }
     }
 

@@ -352,6 +352,16 @@ scene_params! {
             min: 0.0,
             max: 100.0,
         },
+        /// Time the surface is seen over, in steps (calibrated model): 1 averages each step; 0 shows its instant.
+        /// A camera's shutter: ripples faster than it blur instead of aliasing into flicker
+        /// from frame to frame; at 30 fps and 60 steps a second, 1 is a 180° shutter.
+        shutter: f32 {
+            label: "surface shutter",
+            unit: "steps",
+            default: 1.0,
+            min: 0.0,
+            max: 4.0,
+        },
         /// Most spray droplets in the air at once (calibrated model); 0 throws none.
         /// Bursting bubbles throw jet drops (radius under the capillary length) or
         /// film drops (above it); see docs/model.md#spray.
