@@ -1,10 +1,11 @@
 //! The module's numbered slots, each named once: the stats array
-//! ([`Stat`]), the bubble columns ([`BubbleColumn`]) and the wave columns
-//! ([`WaveColumn`]). The host never hard-codes a number: the layout JSON
+//! ([`Stat`]), the bubble columns ([`BubbleColumn`]), the wave columns
+//! ([`WaveColumn`]) and the spray droplets' columns ([`SprayColumn`]). The host never hard-codes a number: the layout JSON
 //! lists every name in slot order with its element type, and the TypeScript
 //! bridge looks slots up by name.
 
 use crate::handle::{f32_bytes, u32_bytes};
+use boil_core::calibrated::spray::Spray;
 use boil_core::{BubblesView, Simulation, WavesView};
 
 /// Writes an enum of numbered slots with `ALL` (in slot order), `name()`
@@ -228,6 +229,45 @@ impl WaveColumn {
             WaveColumn::Height => f32_bytes(w.height),
             WaveColumn::Width => f32_bytes(w.width),
             WaveColumn::Radius => f32_bytes(w.radius),
+        }
+    }
+}
+
+slots! {
+    /// The spray columns `boil_sim_spray_column` returns, one element per
+    /// droplet in the air (calibrated model; the paper's has none).
+    pub enum SprayColumn: 8 {
+        /// Position x \[m\].
+        X = "x": "f32",
+        /// Height y \[m\] (floor 0, still water `container.water_depth`).
+        Y = "y": "f32",
+        /// Position z \[m\].
+        Z = "z": "f32",
+        /// Velocity x \[m/s\].
+        Vx = "vx": "f32",
+        /// Velocity y \[m/s\].
+        Vy = "vy": "f32",
+        /// Velocity z \[m/s\].
+        Vz = "vz": "f32",
+        /// Radius \[m\].
+        Radius = "radius": "f32",
+        /// Identifier, unique over the run.
+        Id = "id": "u32",
+    }
+}
+
+impl SprayColumn {
+    /// The column's bytes (length × element size).
+    pub fn bytes(self, s: &Spray) -> &[u8] {
+        match self {
+            SprayColumn::X => f32_bytes(&s.x),
+            SprayColumn::Y => f32_bytes(&s.y),
+            SprayColumn::Z => f32_bytes(&s.z),
+            SprayColumn::Vx => f32_bytes(&s.vx),
+            SprayColumn::Vy => f32_bytes(&s.vy),
+            SprayColumn::Vz => f32_bytes(&s.vz),
+            SprayColumn::Radius => f32_bytes(&s.radius),
+            SprayColumn::Id => u32_bytes(&s.id),
         }
     }
 }

@@ -5,13 +5,14 @@
 //! Sections, in order, each the raw little-endian bytes of its column:
 //! `stats` (f64, one per [`crate::columns::Stat`]), `coarse_heights`,
 //! `fine_heights`, `fine_normals`, `floor_temperature` (f32), then
-//! `bubble_<name>` for each [`BubbleColumn`] and `wave_<name>` for each
-//! [`WaveColumn`], in slot order.
+//! `bubble_<name>` for each [`BubbleColumn`], `wave_<name>` for each
+//! [`WaveColumn`] and `spray_<name>` for each [`SprayColumn`] (empty in the
+//! paper's model), in slot order.
 //!
 //! File format of [`write_sections`]: per section, a line
 //! `name byte_length\n` followed by the bytes.
 
-use crate::columns::{BubbleColumn, WaveColumn};
+use crate::columns::{BubbleColumn, SprayColumn, WaveColumn};
 use crate::handle::{f32_bytes, WasmSim};
 
 /// The state of `w` as (name, bytes) sections.
@@ -30,6 +31,9 @@ pub fn sections(w: &WasmSim) -> Vec<(String, Vec<u8>)> {
     }
     for c in WaveColumn::ALL {
         out.push((format!("wave_{}", c.name()), w.wave_column(c).to_vec()));
+    }
+    for c in SprayColumn::ALL {
+        out.push((format!("spray_{}", c.name()), w.spray_column(c).unwrap_or(&[]).to_vec()));
     }
     out
 }

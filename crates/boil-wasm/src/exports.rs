@@ -9,12 +9,12 @@
 //!   `boil_text_ptr`/`boil_text_len`, valid until the next call that writes
 //!   text. Functions that can fail return 0 for success (or a non-null
 //!   handle) and leave the error message there.
-//! - Bulk per-frame data (surface, floor, bubble and wave columns) is given as
+//! - Bulk per-frame data (surface, floor, bubble, wave and spray columns) is given as
 //!   pointers into the module's memory, valid until the next step or change;
 //!   the host wraps them in typed-array views and rebuilds the views when
 //!   memory grows. Flags are u8.
 
-use crate::columns::{BubbleColumn, Stat, WaveColumn};
+use crate::columns::{BubbleColumn, SprayColumn, Stat, WaveColumn};
 use crate::handle::WasmSim;
 use boil_core::presets;
 use std::cell::RefCell;
@@ -117,13 +117,15 @@ pub unsafe extern "C" fn boil_preset_toml(ptr: *const u8, len: usize) -> u32 {
 /// Writes the parameter schema as JSON to the text buffer: the core's
 /// registry ([`boil_core::scene::schema`]: every key with its label, unit,
 /// default, range, help and slider) plus this module's slot names
-/// (`stats`, `bubble_columns`, `wave_columns`, as in the layout JSON).
+/// (`stats`, `bubble_columns`, `wave_columns`, `spray_columns`, as in the
+/// layout JSON).
 #[no_mangle]
 pub extern "C" fn boil_schema() {
     let mut v = serde_json::to_value(boil_core::scene::schema()).unwrap_or_default();
     v["stats"] = serde_json::json!(Stat::ALL.map(Stat::name));
     v["bubble_columns"] = BubbleColumn::json();
     v["wave_columns"] = WaveColumn::json();
+    v["spray_columns"] = SprayColumn::json();
     set_text(v.to_string());
 }
 
@@ -338,6 +340,30 @@ pub unsafe extern "C" fn boil_sim_wave_count(h: *mut WasmSim) -> usize {
 pub unsafe extern "C" fn boil_sim_wave_column(h: *mut WasmSim, col: u32) -> *const u8 {
     match WaveColumn::from_index(col) {
         Some(c) => sim(h).wave_column(c).as_ptr(),
+        None => core::ptr::null(),
+    }
+}
+
+/// Number of spray droplets in the air (0 in the paper's model).
+///
+/// # Safety
+/// `h` must be a live handle.
+#[no_mangle]
+pub unsafe extern "C" fn boil_sim_spray_count(h: *mut WasmSim) -> usize {
+    sim(h).spray_count()
+}
+
+/// Start of spray column `col` (see [`SprayColumn`], names and types in
+/// the layout JSON), null for an unknown column or in the paper's model.
+/// The droplets' storage may move when more are thrown: read the pointer
+/// again after every step.
+///
+/// # Safety
+/// `h` must be a live handle.
+#[no_mangle]
+pub unsafe extern "C" fn boil_sim_spray_column(h: *mut WasmSim, col: u32) -> *const u8 {
+    match SprayColumn::from_index(col).and_then(|c| sim(h).spray_column(c)) {
+        Some(bytes) => bytes.as_ptr(),
         None => core::ptr::null(),
     }
 }

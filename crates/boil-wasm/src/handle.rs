@@ -3,7 +3,7 @@
 //! `examples/reference.rs` and compiled to wasm for the page, so both run the
 //! same code; the C-ABI functions in `exports.rs` only forward to it.
 
-use crate::columns::{BubbleColumn, Stat, WaveColumn, STATS_LEN};
+use crate::columns::{BubbleColumn, SprayColumn, Stat, WaveColumn, STATS_LEN};
 use boil_core::scene::{decimal_f64, MEMORY_LIMIT};
 use boil_core::{MergeMethod, Methods, NonFinite, Scene, SceneError, Simulation, WaveMethod};
 
@@ -116,10 +116,21 @@ impl WasmSim {
         c.bytes(&self.sim.waves())
     }
 
+    /// Droplets in the air (0 in the paper's model, which throws none).
+    pub fn spray_count(&self) -> usize {
+        self.sim.spray().map_or(0, |s| s.len())
+    }
+
+    /// The bytes of one spray column (length × element size), or None in
+    /// the paper's model.
+    pub fn spray_column(&self, c: SprayColumn) -> Option<&[u8]> {
+        self.sim.spray().map(|s| c.bytes(s))
+    }
+
     /// Grid sizes and spacings, the pot's shape, container, caps and the
     /// names of every slot, as JSON (rare data, copied): `{shape, container,
     /// floor, coarse, fine, bubble_cap, dt, stats: [name…], bubble_columns:
-    /// [{name, type}…], wave_columns: [{name, type}…]}`. `shape` is the
+    /// [{name, type}…], wave_columns: […], spray_columns: […]}`. `shape` is the
     /// scene's word (`"round"`: a cylinder of diameter `container.width`;
     /// `"box"`), so the page draws the pot the simulation runs. Numbers are
     /// the shortest decimals of their f32 values.
@@ -139,6 +150,7 @@ impl WasmSim {
             "stats": Stat::ALL.map(Stat::name),
             "bubble_columns": BubbleColumn::json(),
             "wave_columns": WaveColumn::json(),
+            "spray_columns": SprayColumn::json(),
         })
         .to_string()
     }
@@ -192,6 +204,39 @@ mod tests {
     }
 
     #[test]
+    fn the_default_scene_throws_spray_the_columns_show() {
+        let mut w = WasmSim::from_toml(boil_core::presets::PRESETS[0].toml).unwrap();
+        assert_eq!(w.spray_count(), 0, "no droplets before the first burst");
+        // Long enough for the water to boil and bubbles to burst.
+        let mut steps = 0;
+        while w.spray_count() == 0 && steps < 4000 {
+            w.step(50).unwrap();
+            steps += 50;
+        }
+        let n = w.spray_count();
+        assert!(n > 0, "no droplets in the air after {steps} steps");
+        let spray = w.sim().spray().unwrap();
+        for c in SprayColumn::ALL {
+            assert_eq!(w.spray_column(c).unwrap().len(), 4 * n, "{} holds one element per droplet", c.name());
+        }
+        let y = w.spray_column(SprayColumn::Y).unwrap();
+        assert_eq!(&y[..4], &spray.y[0].to_ne_bytes(), "the y column is the core's heights");
+        let id = w.spray_column(SprayColumn::Id).unwrap();
+        assert_eq!(&id[4 * (n - 1)..], &spray.id[n - 1].to_ne_bytes(), "the id column is the core's ids");
+        let radius = w.spray_column(SprayColumn::Radius).unwrap();
+        assert_eq!(&radius[..4], &spray.radius[0].to_ne_bytes());
+    }
+
+    #[test]
+    fn the_papers_model_has_no_spray() {
+        let paper = boil_core::presets::PRESETS.iter().find(|p| p.name == "paper").unwrap().toml;
+        let mut w = WasmSim::from_toml(paper).unwrap();
+        w.step(5).unwrap();
+        assert_eq!(w.spray_count(), 0);
+        assert!(w.spray_column(SprayColumn::X).is_none());
+    }
+
+    #[test]
     fn bad_scene_names_the_key() {
         let err = WasmSim::from_toml("[floor]\na = 99\n").err().unwrap();
         assert!(err.to_string().contains("floor.a"), "{err}");
@@ -208,6 +253,8 @@ mod tests {
         let waves = layout["wave_columns"].as_array().unwrap();
         assert_eq!(waves[WaveColumn::Size as usize]["type"], "u32");
         assert_eq!(layout["bubble_columns"][BubbleColumn::Phase as usize]["name"], "phase");
+        assert_eq!(layout["spray_columns"][SprayColumn::Radius as usize]["name"], "radius");
+        assert_eq!(layout["spray_columns"][SprayColumn::Id as usize]["type"], "u32");
         assert_eq!(layout["container"]["width"], 0.24, "numbers as people write them");
     }
 
