@@ -73,6 +73,9 @@ export function schemaTypes(schema) {
     "/** The wave columns' names. */",
     `export type WaveColumnName = ${union(schema.wave_columns.map((c) => c.name))};`,
     "",
+    "/** The spray droplets' columns' names. */",
+    `export type SprayColumnName = ${union(schema.spray_columns.map((c) => c.name))};`,
+    "",
   );
   return out.join("\n");
 }

@@ -5,7 +5,7 @@
 import { type BoilModule, SceneRejected, Simulation, SimulationFailed } from "./sim";
 import { toast } from "./errors";
 import { FixedStep, STEP_BUDGET_MS } from "./loop";
-import { BubbleColumns } from "./render/columns";
+import { type BubbleColumns, bubbleColumns, type SprayColumns, sprayColumns } from "./render/columns";
 import { DEFAULT_VIEW, type ViewOptions, type ViewRenderer } from "./render/renderer";
 import type { ViewName } from "./render/views";
 import { type SceneJson } from "./scene";
@@ -18,6 +18,8 @@ export class App {
   sim: Simulation;
   /** The live bubbles' columns of `sim`, sized by the live count. */
   columns: BubbleColumns;
+  /** The spray droplets' columns of `sim` (none in the paper's model). */
+  spray: SprayColumns;
   scene: SceneJson;
   paused = false;
   readonly loop: FixedStep;
@@ -32,26 +34,27 @@ export class App {
   private readonly changeListeners: (() => void)[] = [];
 
   constructor(private readonly module: BoilModule, readonly renderer: ViewRenderer, toml: string) {
-    [this.sim, this.columns] = this.build(toml);
+    [this.sim, this.columns, this.spray] = this.build(toml);
     this.scene = this.sim.sceneJson() as SceneJson;
     this.loop = new FixedStep(this.scene.time.dt);
     this.attach(true);
   }
 
-  /** Builds a simulation from TOML as BoilModule.create does, keeping its handle for the bubble columns. Throws SceneRejected. */
-  private build(toml: string): [Simulation, BubbleColumns] {
+  /** Builds a simulation from TOML as BoilModule.create does, keeping its handle for the particles' columns. Throws SceneRejected. */
+  private build(toml: string): [Simulation, BubbleColumns, SprayColumns] {
     const e = this.module.exports;
     const h = this.module.withString(toml, (p, n) => e.boil_sim_new(p, n));
     if (h === 0) throw new SceneRejected(this.module.text());
     const sim = new Simulation(this.module, h);
-    return [sim, new BubbleColumns(e, h, sim.layout.bubble_columns)];
+    return [sim, bubbleColumns(e, h, sim.layout.bubble_columns), sprayColumns(e, h, sim.layout.spray_columns)];
   }
 
   private replace(toml: string): void {
-    const [sim, columns] = this.build(toml);
+    const [sim, columns, spray] = this.build(toml);
     this.sim.free();
     this.sim = sim;
     this.columns = columns;
+    this.spray = spray;
   }
 
   /** Called after a new simulation is built (the panel refreshes). */
@@ -69,7 +72,7 @@ export class App {
   }
 
   private attach(frame: boolean): void {
-    this.renderer.setScene({ sim: this.sim, columns: this.columns, burners: this.scene.heat_sources, tBoil: this.scene.floor.t_boil }, frame);
+    this.renderer.setScene({ sim: this.sim, columns: this.columns, spray: this.spray, burners: this.scene.heat_sources, tBoil: this.scene.floor.t_boil }, frame);
     this.renderer.apply(this.view);
     this.applyMethods();
   }

@@ -5,7 +5,7 @@
 // grows (growth detaches every old view). No physics here, and no copied
 // numbers: stat slots and column indices are looked up by name in the
 // layout JSON, parameter facts come from the module's schema.
-import type { BubbleColumnName, ParamKey, SectionKey, StatName, WaveColumnName } from "./generated/schema";
+import type { BubbleColumnName, ParamKey, SectionKey, SprayColumnName, StatName, WaveColumnName } from "./generated/schema";
 import { SCHEMA_VERSION } from "./generated/schema";
 
 export interface BoilExports {
@@ -36,6 +36,8 @@ export interface BoilExports {
   boil_sim_bubble_column(h: number, col: number): number;
   boil_sim_wave_count(h: number): number;
   boil_sim_wave_column(h: number, col: number): number;
+  boil_sim_spray_count(h: number): number;
+  boil_sim_spray_column(h: number, col: number): number;
 }
 
 /** Grid shape: value (ix, iz) at iz * nx + ix, node centred at ((ix + ½) dx, (iz + ½) dz) [m]. */
@@ -71,6 +73,7 @@ export interface Layout {
   stats: StatName[];
   bubble_columns: ColumnInfo<BubbleColumnName>[];
   wave_columns: ColumnInfo<WaveColumnName>[];
+  spray_columns: ColumnInfo<SprayColumnName>[];
 }
 
 export interface PresetInfo {
@@ -116,6 +119,7 @@ export interface Schema {
   stats: StatName[];
   bubble_columns: ColumnInfo<BubbleColumnName>[];
   wave_columns: ColumnInfo<WaveColumnName>[];
+  spray_columns: ColumnInfo<SprayColumnName>[];
 }
 
 /** A scene the module refused (or a bad parameter), with its message. */
@@ -362,6 +366,11 @@ export class Simulation {
 
   waveCount(): number {
     return this.e.boil_sim_wave_count(this.h);
+  }
+
+  /** Spray droplets in the air (0 in the paper's model). */
+  sprayCount(): number {
+    return this.e.boil_sim_spray_count(this.h);
   }
 
   /** A wave column's bytes as an exact-length view (element types in layout.wave_columns). */

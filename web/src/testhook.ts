@@ -22,6 +22,20 @@ export interface BubbleSummary {
   drawn: number;
 }
 
+export interface SpraySummary {
+  /** Droplets in the air, as the module counts them. */
+  count: number;
+  /** Droplets in the columns the renderer reads. */
+  read: number;
+  /** Sprite instances the last render drew, and every how many droplets one is drawn. */
+  drawn: number;
+  every: number;
+  /** Lowest and highest droplet [m]; largest radius [m]. */
+  minY: number;
+  maxY: number;
+  maxRadius: number;
+}
+
 export interface TestHook {
   ready: boolean;
   error: string | null;
@@ -31,6 +45,7 @@ export interface TestHook {
   render(): void;
   stats(): ReturnType<App["stats"]> & { launched: number; generated: number };
   bubbles(): BubbleSummary;
+  spray(): SpraySummary;
   setHeat(watts: number): void;
   /** Sets the bubble cap live (as the panel's slider does). */
   setCap(cap: number): void;
@@ -95,6 +110,20 @@ export function installTestHook(app: App, gpu: GpuInfo, schema: Schema, afterRen
         maxY = Math.max(maxY, y[i]!);
       }
       return { count: n, attached: n - free, free, meanFreeY: free ? sumY / free : 0, maxY, drawn: app.renderer.bubblesDrawn };
+    },
+    spray: () => {
+      const n = app.spray.count();
+      const y = app.spray.f32("y");
+      const r = app.spray.f32("radius");
+      let minY = Infinity;
+      let maxY = -Infinity;
+      let maxRadius = 0;
+      for (let i = 0; i < n; i++) {
+        minY = Math.min(minY, y[i]!);
+        maxY = Math.max(maxY, y[i]!);
+        maxRadius = Math.max(maxRadius, r[i]!);
+      }
+      return { count: app.sim.sprayCount(), read: n, drawn: app.renderer.sprayDrawn, every: app.renderer.sprayEvery, minY, maxY, maxRadius };
     },
     setHeat: (watts) => {
       for (const h of app.scene.heat_sources) h.power = watts / app.scene.heat_sources.length;

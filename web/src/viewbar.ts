@@ -1,5 +1,5 @@
-// The view bar: named camera views, a reset, and glass walls, outside the
-// parameter panel (the pot's shape is the scene's: round or box as it runs). Buttons show which view and
+// The view bar: named camera views, a reset, glass walls, and what is drawn
+// in the air (spray), outside the parameter panel (the pot's shape is the scene's: round or box as it runs). Buttons show which view and
 // which looks are on; redraw is called after each click (the test page has no
 // animation loop).
 import type { App } from "./app";
@@ -21,6 +21,7 @@ export class ViewBar {
     });
     for (const [name, label, title] of VIEW_BUTTONS) this.add(`view-${name}`, label, title, () => app.goTo(name));
     this.add("glass", "glass walls", "Glass walls instead of steel: see into the water from the side", () => app.setView({ glass: !app.view.glass }));
+    this.add("spray", "spray", "The droplets bursting bubbles throw into the air (calibrated model)", () => app.setView({ spray: !app.view.spray }));
     app.onChange(() => this.refresh());
     this.refresh();
   }
@@ -44,5 +45,6 @@ export class ViewBar {
     const current = this.app.renderer.viewName;
     for (const [name] of VIEW_BUTTONS) this.buttons.get(`view-${name}`)?.setAttribute("aria-pressed", String(current === name));
     this.buttons.get("glass")?.setAttribute("aria-pressed", String(v.glass));
+    this.buttons.get("spray")?.setAttribute("aria-pressed", String(v.spray));
   }
 }

@@ -242,3 +242,6 @@ export type BubbleColumnName = "x" | "y" | "z" | "vx" | "vy" | "vz" | "radius" |
 
 /** The wave columns' names. */
 export type WaveColumnName = "x" | "z" | "size" | "tau" | "height" | "width" | "radius";
+
+/** The spray droplets' columns' names. */
+export type SprayColumnName = "x" | "y" | "z" | "vx" | "vy" | "vz" | "radius" | "id";

@@ -1,47 +1,62 @@
-// The bubbles' columns as views sized by the live count, not the cap: when
-// the cap is lowered while more bubbles than the new cap still exist, every
-// live bubble stays readable (the core keeps them until they pop). Views are
-// cached by (buffer, pointer) and grow by doubling, so reading allocates only
-// when the count outgrows a view or the module's memory grows.
-import type { BubbleColumnName } from "../generated/schema";
+// Columns of the core's particles (bubbles, spray droplets) as views sized by
+// the live count, not the cap: when the bubble cap is lowered while more
+// bubbles than the new cap still exist, every live bubble stays readable (the
+// core keeps them until they pop). Views are cached by (buffer, pointer) and
+// grow by doubling, so reading allocates only when the count outgrows a view,
+// the storage moves (the spray's does as more droplets are thrown) or the
+// module's memory grows.
+import type { BubbleColumnName, SprayColumnName } from "../generated/schema";
 import type { BoilExports, ColumnInfo } from "../sim";
 
 interface Cached {
   buffer: ArrayBuffer;
   ptr: number;
-  view: Float32Array | Uint8Array;
+  view: Float32Array | Uint32Array | Uint8Array;
 }
 
-export class BubbleColumns {
-  private readonly cache = new Map<BubbleColumnName, Cached>();
-  /** Slot of each column, from the layout's names. */
-  private readonly slots: Map<BubbleColumnName, number>;
+/** How one kind of particle is read: its live count and the start of column `col` (0: none). */
+interface Source {
+  what: string;
+  count(handle: number): number;
+  column(handle: number, col: number): number;
+}
 
-  constructor(private readonly exports: BoilExports, private readonly handle: number, columns: readonly ColumnInfo<BubbleColumnName>[]) {
+export class ColumnViews<N extends string> {
+  private readonly cache = new Map<N, Cached>();
+  /** Slot of each column, from the layout's names. */
+  private readonly slots: Map<N, number>;
+
+  constructor(private readonly exports: BoilExports, private readonly handle: number, columns: readonly ColumnInfo<N>[], private readonly source: Source) {
     this.slots = new Map(columns.map((c, i) => [c.name, i]));
   }
 
-  /** Bubbles alive now. */
+  /** Particles alive now. */
   count(): number {
-    return this.exports.boil_sim_bubble_count(this.handle);
+    return this.source.count(this.handle);
   }
 
   /** A float column (named in the layout JSON) with at least count() elements; only the first count() are live. */
-  f32(name: BubbleColumnName): Float32Array {
+  f32(name: N): Float32Array {
     return this.view(name, 4, Float32Array) as Float32Array;
   }
 
-  /** The phase column (0 attached, 1 free), at least count() elements. */
-  u8(name: "phase"): Uint8Array {
+  /** An integer column (ids), at least count() elements. */
+  u32(name: N): Uint32Array {
+    return this.view(name, 4, Uint32Array) as Uint32Array;
+  }
+
+  /** A byte column (a bubble's phase: 0 attached, 1 free), at least count() elements. */
+  u8(name: N): Uint8Array {
     return this.view(name, 1, Uint8Array) as Uint8Array;
   }
 
-  private view(name: BubbleColumnName, bytes: number, ctor: Float32ArrayConstructor | Uint8ArrayConstructor): Float32Array | Uint8Array {
+  private view(name: N, bytes: number, ctor: Float32ArrayConstructor | Uint32ArrayConstructor | Uint8ArrayConstructor): Float32Array | Uint32Array | Uint8Array {
     const col = this.slots.get(name);
-    if (col === undefined) throw new Error(`the simulation module has no bubble column "${name}"; rebuild the page and the module together`);
+    if (col === undefined) throw new Error(`the simulation module has no ${this.source.what} column "${name}"; rebuild the page and the module together`);
     const n = this.count();
     const buffer = this.exports.memory.buffer as ArrayBuffer;
-    const ptr = this.exports.boil_sim_bubble_column(this.handle, col);
+    const ptr = this.source.column(this.handle, col);
+    if (ptr === 0 || n === 0) return new ctor(0);
     const hit = this.cache.get(name);
     if (hit && hit.buffer === buffer && hit.ptr === ptr && hit.view.length >= n) return hit.view;
     const fit = Math.floor((buffer.byteLength - ptr) / bytes);
@@ -51,4 +66,17 @@ export class BubbleColumns {
     this.cache.set(name, { buffer, ptr, view });
     return view;
   }
+}
+
+/** The live bubbles' columns. */
+export type BubbleColumns = ColumnViews<BubbleColumnName>;
+/** The spray droplets' columns (none in the paper's model). */
+export type SprayColumns = ColumnViews<SprayColumnName>;
+
+export function bubbleColumns(e: BoilExports, handle: number, columns: readonly ColumnInfo<BubbleColumnName>[]): BubbleColumns {
+  return new ColumnViews(e, handle, columns, { what: "bubble", count: (h) => e.boil_sim_bubble_count(h), column: (h, c) => e.boil_sim_bubble_column(h, c) });
+}
+
+export function sprayColumns(e: BoilExports, handle: number, columns: readonly ColumnInfo<SprayColumnName>[]): SprayColumns {
+  return new ColumnViews(e, handle, columns, { what: "spray", count: (h) => e.boil_sim_spray_count(h), column: (h, c) => e.boil_sim_spray_column(h, c) });
 }

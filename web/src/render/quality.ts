@@ -4,7 +4,8 @@
 // mesh takes every fourth node instead of every other (the fine normals are
 // read per pixel either way), the caustics map is smaller, the refraction's
 // bubble search shorter, the reflections show the room but not the pot's
-// walls, bubbles look up what they show without tracing the pot, and the stove and the pot's outside use a cheaper material. The
+// walls, bubbles look up what they show without tracing the pot, the stove and the pot's outside use a cheaper material,
+// and every other spray droplet is drawn, without motion streaks. The
 // water's, bubbles' and pot's inside shading is otherwise the same.
 
 export type Quality = "full" | "fast";
@@ -29,11 +30,15 @@ export interface QualitySettings {
   pbr: boolean;
   /** The water's reflections trace the pot's inner walls (else they show only the room), and bubbles trace the pot. */
   mirrorWalls: boolean;
+  /** Draw every n-th spray droplet. */
+  sprayEvery: number;
+  /** Exposure of the spray's motion streaks [s] (0: none). */
+  sprayStreak: number;
 }
 
 export const SETTINGS: Record<Quality, QualitySettings> = {
-  full: { meshStride: 2, maxPixelRatio: 2, renderScale: 1, samples: 4, causticsSize: 256, causticsStride: 2, causticsTaps: 8, bubbleSteps: 6, pbr: true, mirrorWalls: true },
-  fast: { meshStride: 4, maxPixelRatio: 1, renderScale: 0.4, samples: 0, causticsSize: 128, causticsStride: 5, causticsTaps: 3, bubbleSteps: 1, pbr: false, mirrorWalls: false },
+  full: { meshStride: 2, maxPixelRatio: 2, renderScale: 1, samples: 4, causticsSize: 256, causticsStride: 2, causticsTaps: 8, bubbleSteps: 6, pbr: true, mirrorWalls: true, sprayEvery: 1, sprayStreak: 1 / 500 },
+  fast: { meshStride: 4, maxPixelRatio: 1, renderScale: 0.4, samples: 0, causticsSize: 128, causticsStride: 5, causticsTaps: 3, bubbleSteps: 1, pbr: false, mirrorWalls: false, sprayEvery: 2, sprayStreak: 0 },
 };
 
 const SOFTWARE_RENDERERS = /swiftshader|llvmpipe|softpipe|software|basic render|lavapipe/i;

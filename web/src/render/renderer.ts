@@ -5,7 +5,9 @@
 //      flames, the pot, its inside above the water, bubbles;
 //   3. the canvas: the scene pass copied, tone-mapped, depth included; then
 //      the water (tracing the pot, searching the scene pass for bubbles) and,
-//      with glass walls, the glass, each tone-mapping what it draws.
+//      with glass walls, the glass, each tone-mapping what it draws;
+//   4. what is in the air over the water (calibrated model): the spray,
+//      added, tested against the water's and the scene's depth.
 // The fast quality gives the canvas fewer pixels than it shows (the browser
 // scales it up), so every pass draws fewer.
 // Only reads the simulation's views; never changes the simulation.
@@ -18,7 +20,7 @@ import skyFragment from "../shaders/sky.frag?raw";
 import type { Simulation } from "../sim";
 import { BubbleInstances } from "./bubbles";
 import { Caustics } from "./caustics";
-import type { BubbleColumns } from "./columns";
+import type { BubbleColumns, SprayColumns } from "./columns";
 import { FloorTemperature } from "./floor";
 import { heatRampTexture } from "./heatmap";
 import { type BurnerShape, Pot, rimHeight, WALL } from "./pot";
@@ -26,6 +28,7 @@ import { type Quality, SETTINGS } from "./quality";
 import { makeMaterial } from "./shaders";
 import { type Plan, planContains, type PotShape, shapeDefines } from "./shape";
 import { brushedSteelTexture } from "./steel";
+import { SprayDroplets } from "./spray";
 import { Stove } from "./stove";
 import { makePotUniforms } from "./uniforms";
 import { placeCamera, VIEWS, type ViewName } from "./views";
@@ -42,14 +45,17 @@ export interface ViewOptions {
   heightScale: number;
   /** The pot's walls are glass. */
   glass: boolean;
+  /** The spray droplets are drawn (calibrated model). */
+  spray: boolean;
 }
 
-export const DEFAULT_VIEW: ViewOptions = { surface: "fine", paperMode: false, floorColorMap: false, heightScale: 1, glass: false };
+export const DEFAULT_VIEW: ViewOptions = { surface: "fine", paperMode: false, floorColorMap: false, heightScale: 1, glass: false, spray: true };
 
 /** What the page needs from a simulation to draw it. */
 export interface DrawnScene {
   sim: Simulation;
   columns: BubbleColumns;
+  spray: SprayColumns;
   burners: BurnerShape[];
   tBoil: number;
 }
@@ -59,6 +65,7 @@ interface Meshes {
   stove: Stove;
   floor: FloorTemperature;
   bubbles: BubbleInstances;
+  spray: SprayDroplets;
   water: WaterSurface;
   caustics: Caustics;
 }
@@ -70,11 +77,13 @@ export class ViewRenderer {
   readonly quality: Quality;
   private readonly opaque = new THREE.Scene();
   private readonly waterScene = new THREE.Scene();
+  private readonly airScene = new THREE.Scene();
   private readonly copyScene = new THREE.Scene();
   private readonly screenCamera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1);
   private readonly sceneTarget: THREE.WebGLRenderTarget;
   private readonly origin = new THREE.Group();
   private readonly waterOrigin = new THREE.Group();
+  private readonly airOrigin = new THREE.Group();
   private readonly sky: THREE.Mesh;
   private readonly envMap: THREE.Texture;
   private readonly pot = makePotUniforms();
@@ -128,6 +137,7 @@ export class ViewRenderer {
     this.opaque.add(lamp);
     this.opaque.add(this.origin);
     this.waterScene.add(this.waterOrigin);
+    this.airScene.add(this.airOrigin);
 
     const type = this.halfFloat ? THREE.HalfFloatType : THREE.UnsignedByteType;
     this.sceneTarget = new THREE.WebGLRenderTarget(1, 1, { type, depthTexture: new THREE.DepthTexture(1, 1), samples: s.samples });
@@ -188,6 +198,14 @@ export class ViewRenderer {
       water,
       floor: new FloorTemperature(d.sim, this.pot, d.tBoil),
       bubbles: new BubbleInstances(d.columns, this.pot, defines, !s.mirrorWalls),
+      spray: new SprayDroplets(d.spray, {
+        every: s.sprayEvery,
+        streak: s.sprayStreak,
+        pot: this.pot,
+        sceneDepth: this.sceneTarget.depthTexture!,
+        viewport: water.uniforms["viewport"]!,
+        defines,
+      }),
       caustics: new Caustics(d.sim, water, {
         size: s.causticsSize,
         stride: s.causticsStride,
@@ -199,8 +217,10 @@ export class ViewRenderer {
     };
     this.origin.add(stove.group, pot.group, this.m.bubbles.mesh);
     this.waterOrigin.add(water.group, pot.glassGroup);
+    this.airOrigin.add(this.m.spray.mesh);
     this.origin.position.set(-c.width / 2, 0, -c.length / 2);
     this.waterOrigin.position.copy(this.origin.position);
+    this.airOrigin.position.copy(this.origin.position);
     this.pot.potOrigin.value.copy(this.origin.position);
     this.plane.constant = -c.water_depth;
     const size = Math.max(c.width, c.length);
@@ -256,6 +276,7 @@ export class ViewRenderer {
     this.m.pot.group.visible = !o.paperMode;
     this.m.stove.group.visible = !o.paperMode;
     this.sky.visible = !o.paperMode;
+    this.m.spray.mesh.visible = o.spray && !o.paperMode;
   }
 
   /**
@@ -292,6 +313,7 @@ export class ViewRenderer {
     this.controls.update();
     m.water.update();
     m.bubbles.update();
+    m.spray.update();
     m.floor.update();
     m.stove.setTime(this.drawn.sim.stat("time"));
     const r = this.renderer;
@@ -311,11 +333,23 @@ export class ViewRenderer {
     mark?.("copy");
     r.render(this.waterScene, this.camera);
     mark?.("water");
+    if (m.spray.count > 0) r.render(this.airScene, this.camera);
+    mark?.("air");
   }
 
   /** Bubble instances drawn in the last frame. */
   get bubblesDrawn(): number {
     return this.m?.bubbles.count ?? 0;
+  }
+
+  /** Spray droplets drawn in the last frame. */
+  get sprayDrawn(): number {
+    return this.m?.spray.count ?? 0;
+  }
+
+  /** Every how many droplets one is drawn (the quality's). */
+  get sprayEvery(): number {
+    return SETTINGS[this.quality].sprayEvery;
   }
 
   /** Container coordinates (x, z) [m] of the still water surface under a client pixel (inside the pot), or null. */
@@ -339,6 +373,7 @@ export class ViewRenderer {
   private disposeMeshes(): void {
     this.origin.clear();
     this.waterOrigin.clear();
+    this.airOrigin.clear();
     if (this.m) for (const part of Object.values(this.m) as { dispose(): void }[]) part.dispose();
     this.m = null;
   }
