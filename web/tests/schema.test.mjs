@@ -40,13 +40,14 @@ test("a simulation's layout names the schema's stats and columns, in order", asy
   assert.deepEqual(layout.stats, schema.stats);
   assert.deepEqual(layout.bubble_columns, schema.bubble_columns);
   assert.deepEqual(layout.wave_columns, schema.wave_columns);
+  assert.deepEqual(layout.spray_columns, schema.spray_columns);
   e.boil_sim_free(h);
 });
 
 test("the viewer's sources name only keys, stats and columns the core has", async () => {
   const schema = await loadSchema();
   const keys = new Set([...schema.params.map((p) => p.key), ...schema.text.map((t) => t.key)]);
-  const names = new Set([...schema.stats, ...schema.bubble_columns.map((c) => c.name), ...schema.wave_columns.map((c) => c.name)]);
+  const names = new Set([...schema.stats, ...[schema.bubble_columns, schema.wave_columns, schema.spray_columns].flat().map((c) => c.name)]);
   const fields = new Map(schema.sections.map((s) => [s.key, new Set(schema.params.filter((p) => p.section === s.key).map((p) => p.field))]));
   for (const file of sources()) {
     const text = readFileSync(file, "utf8");

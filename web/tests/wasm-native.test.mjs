@@ -59,6 +59,8 @@ function wasmSections(e, h) {
   });
   const nw = e.boil_sim_wave_count(h);
   layout.wave_columns.forEach(({ name, type }, col) => out.set(`wave_${name}`, bytesAt(e, e.boil_sim_wave_column(h, col), bytes[type] * nw)));
+  const ns = e.boil_sim_spray_count(h);
+  layout.spray_columns.forEach(({ name, type }, col) => out.set(`spray_${name}`, bytesAt(e, e.boil_sim_spray_column(h, col), bytes[type] * ns)));
   return { out, layout };
 }
 
@@ -108,7 +110,7 @@ test("wasm steps the default scene bit for bit like the native core", async () =
     assert.equal(first, -1, `${name}: first differing byte at ${first}`);
   }
   console.log(
-    `# ${STEPS} steps: ${wasm.get("bubble_x").length / 4} bubbles, ${wasm.get("wave_x").length / 4} waves, ` +
+    `# ${STEPS} steps: ${wasm.get("bubble_x").length / 4} bubbles, ${wasm.get("wave_x").length / 4} waves, ${wasm.get("spray_x").length / 4} droplets, ` +
       `generated ${stats[slot("generated_quanta")]} quanta; ${native.size} sections identical`,
   );
   e.boil_sim_free(h);
