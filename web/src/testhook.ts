@@ -25,7 +25,7 @@ export interface BubbleSummary {
 export interface SpraySummary {
   /** Droplets in the air, as the module counts them. */
   count: number;
-  /** Droplets in the columns the renderer reads. */
+  /** Droplets in the columns the renderer reads (their views' count). */
   read: number;
   /** Sprite instances the last render drew, and every how many droplets one is drawn. */
   drawn: number;
@@ -43,7 +43,7 @@ export interface TestHook {
   gpu: GpuInfo;
   step(n: number): void;
   render(): void;
-  stats(): ReturnType<App["stats"]> & { launched: number; generated: number };
+  stats(): ReturnType<App["stats"]> & { launched: number; generated: number; spray: number };
   bubbles(): BubbleSummary;
   spray(): SpraySummary;
   setHeat(watts: number): void;
@@ -94,7 +94,7 @@ export function installTestHook(app: App, gpu: GpuInfo, schema: Schema, afterRen
       app.step(n);
     },
     render,
-    stats: () => ({ ...app.stats(), waves: app.sim.waveCount(), launched: app.sim.stat("waves_launched"), generated: app.sim.stat("generated_quanta") }),
+    stats: () => ({ ...app.stats(), waves: app.sim.waveCount(), launched: app.sim.stat("waves_launched"), generated: app.sim.stat("generated_quanta"), spray: app.sim.sprayCount() }),
     bubbles: () => {
       const n = app.columns.count();
       const y = app.columns.f32("y");
