@@ -1,11 +1,13 @@
 //! The module's numbered slots, each named once: the stats array
 //! ([`Stat`]), the bubble columns ([`BubbleColumn`]), the wave columns
-//! ([`WaveColumn`]) and the spray droplets' columns ([`SprayColumn`]). The host never hard-codes a number: the layout JSON
+//! ([`WaveColumn`]), the spray droplets' columns ([`SprayColumn`]) and the
+//! steam parcels' ([`SteamColumn`]). The host never hard-codes a number: the layout JSON
 //! lists every name in slot order with its element type, and the TypeScript
 //! bridge looks slots up by name.
 
 use crate::handle::{f32_bytes, u32_bytes};
 use boil_core::calibrated::spray::Spray;
+use boil_core::calibrated::steam::Steam;
 use boil_core::{BubblesView, Simulation, WavesView};
 
 /// Writes an enum of numbered slots with `ALL` (in slot order), `name()`
@@ -268,6 +270,51 @@ impl SprayColumn {
             SprayColumn::Vz => f32_bytes(&s.vz),
             SprayColumn::Radius => f32_bytes(&s.radius),
             SprayColumn::Id => u32_bytes(&s.id),
+        }
+    }
+}
+
+slots! {
+    /// The steam columns `boil_sim_steam_column` returns, one element per
+    /// parcel in the air (calibrated model; the paper's has none).
+    pub enum SteamColumn: 10 {
+        /// Centre x \[m\].
+        X = "x": "f32",
+        /// Centre height y \[m\] above the floor.
+        Y = "y": "f32",
+        /// Centre z \[m\].
+        Z = "z": "f32",
+        /// Velocity x \[m/s\].
+        Vx = "vx": "f32",
+        /// Velocity y \[m/s\].
+        Vy = "vy": "f32",
+        /// Velocity z \[m/s\].
+        Vz = "vz": "f32",
+        /// The parcel's radius \[m\].
+        Radius = "radius": "f32",
+        /// Condensed water per volume \[kg/m³\]: how visible the parcel is.
+        Mist = "mist": "f32",
+        /// Temperature \[°C\].
+        Temperature = "temperature": "f32",
+        /// Identifier, unique over the run.
+        Id = "id": "u32",
+    }
+}
+
+impl SteamColumn {
+    /// The column's bytes (length × element size).
+    pub fn bytes(self, s: &Steam) -> &[u8] {
+        match self {
+            SteamColumn::X => f32_bytes(&s.x),
+            SteamColumn::Y => f32_bytes(&s.y),
+            SteamColumn::Z => f32_bytes(&s.z),
+            SteamColumn::Vx => f32_bytes(&s.vx),
+            SteamColumn::Vy => f32_bytes(&s.vy),
+            SteamColumn::Vz => f32_bytes(&s.vz),
+            SteamColumn::Radius => f32_bytes(&s.radius),
+            SteamColumn::Mist => f32_bytes(&s.mist),
+            SteamColumn::Temperature => f32_bytes(&s.temperature),
+            SteamColumn::Id => u32_bytes(&s.id),
         }
     }
 }

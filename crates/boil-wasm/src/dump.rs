@@ -6,13 +6,14 @@
 //! `stats` (f64, one per [`crate::columns::Stat`]), `coarse_heights`,
 //! `fine_heights`, `fine_normals`, `floor_temperature` (f32), then
 //! `bubble_<name>` for each [`BubbleColumn`], `wave_<name>` for each
-//! [`WaveColumn`] and `spray_<name>` for each [`SprayColumn`] (empty in the
-//! paper's model), in slot order.
+//! [`WaveColumn`], `spray_<name>` for each [`SprayColumn`] and
+//! `steam_<name>` for each [`SteamColumn`] (both empty in the paper's
+//! model), in slot order.
 //!
 //! File format of [`write_sections`]: per section, a line
 //! `name byte_length\n` followed by the bytes.
 
-use crate::columns::{BubbleColumn, SprayColumn, WaveColumn};
+use crate::columns::{BubbleColumn, SprayColumn, SteamColumn, WaveColumn};
 use crate::handle::{f32_bytes, WasmSim};
 
 /// The state of `w` as (name, bytes) sections.
@@ -34,6 +35,9 @@ pub fn sections(w: &WasmSim) -> Vec<(String, Vec<u8>)> {
     }
     for c in SprayColumn::ALL {
         out.push((format!("spray_{}", c.name()), w.spray_column(c).unwrap_or(&[]).to_vec()));
+    }
+    for c in SteamColumn::ALL {
+        out.push((format!("steam_{}", c.name()), w.steam_column(c).unwrap_or(&[]).to_vec()));
     }
     out
 }

@@ -9,12 +9,12 @@
 //!   `boil_text_ptr`/`boil_text_len`, valid until the next call that writes
 //!   text. Functions that can fail return 0 for success (or a non-null
 //!   handle) and leave the error message there.
-//! - Bulk per-frame data (surface, floor, bubble, wave and spray columns) is given as
+//! - Bulk per-frame data (surface, floor, bubble, wave, spray and steam columns) is given as
 //!   pointers into the module's memory, valid until the next step or change;
 //!   the host wraps them in typed-array views and rebuilds the views when
 //!   memory grows. Flags are u8.
 
-use crate::columns::{BubbleColumn, SprayColumn, Stat, WaveColumn};
+use crate::columns::{BubbleColumn, SprayColumn, Stat, SteamColumn, WaveColumn};
 use crate::handle::WasmSim;
 use boil_core::presets;
 use std::cell::RefCell;
@@ -117,8 +117,8 @@ pub unsafe extern "C" fn boil_preset_toml(ptr: *const u8, len: usize) -> u32 {
 /// Writes the parameter schema as JSON to the text buffer: the core's
 /// registry ([`boil_core::scene::schema`]: every key with its label, unit,
 /// default, range, help and slider) plus this module's slot names
-/// (`stats`, `bubble_columns`, `wave_columns`, `spray_columns`, as in the
-/// layout JSON).
+/// (`stats`, `bubble_columns`, `wave_columns`, `spray_columns`,
+/// `steam_columns`, as in the layout JSON).
 #[no_mangle]
 pub extern "C" fn boil_schema() {
     let mut v = serde_json::to_value(boil_core::scene::schema()).unwrap_or_default();
@@ -126,6 +126,7 @@ pub extern "C" fn boil_schema() {
     v["bubble_columns"] = BubbleColumn::json();
     v["wave_columns"] = WaveColumn::json();
     v["spray_columns"] = SprayColumn::json();
+    v["steam_columns"] = SteamColumn::json();
     set_text(v.to_string());
 }
 
@@ -363,6 +364,29 @@ pub unsafe extern "C" fn boil_sim_spray_count(h: *mut WasmSim) -> usize {
 #[no_mangle]
 pub unsafe extern "C" fn boil_sim_spray_column(h: *mut WasmSim, col: u32) -> *const u8 {
     match SprayColumn::from_index(col).and_then(|c| sim(h).spray_column(c)) {
+        Some(bytes) => bytes.as_ptr(),
+        None => core::ptr::null(),
+    }
+}
+
+/// Number of steam parcels in the air (0 in the paper's model).
+///
+/// # Safety
+/// `h` must be a live handle.
+#[no_mangle]
+pub unsafe extern "C" fn boil_sim_steam_count(h: *mut WasmSim) -> usize {
+    sim(h).steam_count()
+}
+
+/// Start of steam column `col` (see [`SteamColumn`], names and types in
+/// the layout JSON), null for an unknown column or in the paper's model.
+/// The parcels' storage may move: read the pointer again after every step.
+///
+/// # Safety
+/// `h` must be a live handle.
+#[no_mangle]
+pub unsafe extern "C" fn boil_sim_steam_column(h: *mut WasmSim, col: u32) -> *const u8 {
+    match SteamColumn::from_index(col).and_then(|c| sim(h).steam_column(c)) {
         Some(bytes) => bytes.as_ptr(),
         None => core::ptr::null(),
     }

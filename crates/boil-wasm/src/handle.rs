@@ -3,7 +3,7 @@
 //! `examples/reference.rs` and compiled to wasm for the page, so both run the
 //! same code; the C-ABI functions in `exports.rs` only forward to it.
 
-use crate::columns::{BubbleColumn, SprayColumn, Stat, WaveColumn, STATS_LEN};
+use crate::columns::{BubbleColumn, SprayColumn, Stat, SteamColumn, WaveColumn, STATS_LEN};
 use boil_core::scene::{decimal_f64, MEMORY_LIMIT};
 use boil_core::{MergeMethod, Methods, NonFinite, Scene, SceneError, Simulation, WaveMethod};
 
@@ -127,10 +127,22 @@ impl WasmSim {
         self.sim.spray().map(|s| c.bytes(s))
     }
 
+    /// Steam parcels in the air (0 in the paper's model).
+    pub fn steam_count(&self) -> usize {
+        self.sim.steam().map_or(0, |s| s.len())
+    }
+
+    /// The bytes of one steam column (length × element size), or None in
+    /// the paper's model.
+    pub fn steam_column(&self, c: SteamColumn) -> Option<&[u8]> {
+        self.sim.steam().map(|s| c.bytes(s))
+    }
+
     /// Grid sizes and spacings, the pot's shape, container, caps and the
     /// names of every slot, as JSON (rare data, copied): `{shape, container,
     /// floor, coarse, fine, bubble_cap, dt, stats: [name…], bubble_columns:
-    /// [{name, type}…], wave_columns: […], spray_columns: […]}`. `shape` is the
+    /// [{name, type}…], wave_columns: […], spray_columns: […],
+    /// steam_columns: […]}`. `shape` is the
     /// scene's word (`"round"`: a cylinder of diameter `container.width`;
     /// `"box"`), so the page draws the pot the simulation runs. Numbers are
     /// the shortest decimals of their f32 values.
@@ -151,6 +163,7 @@ impl WasmSim {
             "bubble_columns": BubbleColumn::json(),
             "wave_columns": WaveColumn::json(),
             "spray_columns": SprayColumn::json(),
+            "steam_columns": SteamColumn::json(),
         })
         .to_string()
     }
@@ -228,12 +241,34 @@ mod tests {
     }
 
     #[test]
-    fn the_papers_model_has_no_spray() {
+    fn the_default_scene_sends_up_steam_the_columns_show() {
+        let mut w = WasmSim::from_toml(boil_core::presets::PRESETS[0].toml).unwrap();
+        let mut steps = 0;
+        while w.steam_count() == 0 && steps < 4000 {
+            w.step(50).unwrap();
+            steps += 50;
+        }
+        let n = w.steam_count();
+        assert!(n > 0, "no steam in the air after {steps} steps");
+        let steam = w.sim().steam().unwrap();
+        for c in SteamColumn::ALL {
+            assert_eq!(w.steam_column(c).unwrap().len(), 4 * n, "{} holds one element per parcel", c.name());
+        }
+        let mist = w.steam_column(SteamColumn::Mist).unwrap();
+        assert_eq!(&mist[4 * (n - 1)..], &steam.mist[n - 1].to_ne_bytes(), "the mist column is the core's");
+        let id = w.steam_column(SteamColumn::Id).unwrap();
+        assert_eq!(&id[..4], &steam.id[0].to_ne_bytes(), "the id column is the core's ids");
+    }
+
+    #[test]
+    fn the_papers_model_has_no_spray_or_steam() {
         let paper = boil_core::presets::PRESETS.iter().find(|p| p.name == "paper").unwrap().toml;
         let mut w = WasmSim::from_toml(paper).unwrap();
         w.step(5).unwrap();
         assert_eq!(w.spray_count(), 0);
         assert!(w.spray_column(SprayColumn::X).is_none());
+        assert_eq!(w.steam_count(), 0);
+        assert!(w.steam_column(SteamColumn::Mist).is_none());
     }
 
     #[test]
@@ -255,6 +290,7 @@ mod tests {
         assert_eq!(layout["bubble_columns"][BubbleColumn::Phase as usize]["name"], "phase");
         assert_eq!(layout["spray_columns"][SprayColumn::Radius as usize]["name"], "radius");
         assert_eq!(layout["spray_columns"][SprayColumn::Id as usize]["type"], "u32");
+        assert_eq!(layout["steam_columns"][SteamColumn::Mist as usize]["name"], "mist");
         assert_eq!(layout["container"]["width"], 0.24, "numbers as people write them");
     }
 

@@ -6,8 +6,8 @@
 //! [`boil_core::Simulation`], parses scenes with the same
 //! [`boil_core::Scene::from_toml_str`] the CLI uses, and exposes the frame
 //! views as pointers into the module's memory ([`exports`] states the
-//! conventions). [`columns`] names every numbered slot (stats, bubble, wave and
-//! spray columns) once; the layout JSON lists the names, the parameter
+//! conventions). [`columns`] names every numbered slot (stats, bubble, wave,
+//! spray and steam columns) once; the layout JSON lists the names, the parameter
 //! schema comes from [`boil_core::scene::schema`]. [`dump`] serialises a
 //! state for the wasm-vs-native test.
 //!
