@@ -76,6 +76,9 @@ export function schemaTypes(schema) {
     "/** The spray droplets' columns' names. */",
     `export type SprayColumnName = ${union(schema.spray_columns.map((c) => c.name))};`,
     "",
+    "/** The steam parcels' columns' names. */",
+    `export type SteamColumnName = ${union(schema.steam_columns.map((c) => c.name))};`,
+    "",
   );
   return out.join("\n");
 }

@@ -5,7 +5,7 @@
 import { type BoilModule, SceneRejected, Simulation, SimulationFailed } from "./sim";
 import { toast } from "./errors";
 import { FixedStep, STEP_BUDGET_MS } from "./loop";
-import { type BubbleColumns, bubbleColumns, type SprayColumns, sprayColumns } from "./render/columns";
+import { type BubbleColumns, bubbleColumns, type SprayColumns, sprayColumns, type SteamColumns, steamColumns } from "./render/columns";
 import { DEFAULT_VIEW, type ViewOptions, type ViewRenderer } from "./render/renderer";
 import type { ViewName } from "./render/views";
 import { type SceneJson } from "./scene";
@@ -20,6 +20,8 @@ export class App {
   columns: BubbleColumns;
   /** The spray droplets' columns of `sim` (none in the paper's model). */
   spray: SprayColumns;
+  /** The steam parcels' columns of `sim` (none in the paper's model). */
+  steam: SteamColumns;
   scene: SceneJson;
   paused = false;
   readonly loop: FixedStep;
@@ -34,27 +36,29 @@ export class App {
   private readonly changeListeners: (() => void)[] = [];
 
   constructor(private readonly module: BoilModule, readonly renderer: ViewRenderer, toml: string) {
-    [this.sim, this.columns, this.spray] = this.build(toml);
+    [this.sim, this.columns, this.spray, this.steam] = this.build(toml);
     this.scene = this.sim.sceneJson() as SceneJson;
     this.loop = new FixedStep(this.scene.time.dt);
     this.attach(true);
   }
 
   /** Builds a simulation from TOML as BoilModule.create does, keeping its handle for the particles' columns. Throws SceneRejected. */
-  private build(toml: string): [Simulation, BubbleColumns, SprayColumns] {
+  private build(toml: string): [Simulation, BubbleColumns, SprayColumns, SteamColumns] {
     const e = this.module.exports;
     const h = this.module.withString(toml, (p, n) => e.boil_sim_new(p, n));
     if (h === 0) throw new SceneRejected(this.module.text());
     const sim = new Simulation(this.module, h);
-    return [sim, bubbleColumns(e, h, sim.layout.bubble_columns), sprayColumns(e, h, sim.layout.spray_columns)];
+    const L = sim.layout;
+    return [sim, bubbleColumns(e, h, L.bubble_columns), sprayColumns(e, h, L.spray_columns), steamColumns(e, h, L.steam_columns)];
   }
 
   private replace(toml: string): void {
-    const [sim, columns, spray] = this.build(toml);
+    const [sim, columns, spray, steam] = this.build(toml);
     this.sim.free();
     this.sim = sim;
     this.columns = columns;
     this.spray = spray;
+    this.steam = steam;
   }
 
   /** Called after a new simulation is built (the panel refreshes). */
@@ -72,7 +76,7 @@ export class App {
   }
 
   private attach(frame: boolean): void {
-    this.renderer.setScene({ sim: this.sim, columns: this.columns, spray: this.spray, burners: this.scene.heat_sources, tBoil: this.scene.floor.t_boil }, frame);
+    this.renderer.setScene({ sim: this.sim, columns: this.columns, spray: this.spray, steam: this.steam, burners: this.scene.heat_sources, tBoil: this.scene.floor.t_boil }, frame);
     this.renderer.apply(this.view);
     this.applyMethods();
   }

@@ -5,7 +5,7 @@
 // grows (growth detaches every old view). No physics here, and no copied
 // numbers: stat slots and column indices are looked up by name in the
 // layout JSON, parameter facts come from the module's schema.
-import type { BubbleColumnName, ParamKey, SectionKey, SprayColumnName, StatName, WaveColumnName } from "./generated/schema";
+import type { BubbleColumnName, ParamKey, SectionKey, SprayColumnName, StatName, SteamColumnName, WaveColumnName } from "./generated/schema";
 import { SCHEMA_VERSION } from "./generated/schema";
 
 export interface BoilExports {
@@ -38,6 +38,8 @@ export interface BoilExports {
   boil_sim_wave_column(h: number, col: number): number;
   boil_sim_spray_count(h: number): number;
   boil_sim_spray_column(h: number, col: number): number;
+  boil_sim_steam_count(h: number): number;
+  boil_sim_steam_column(h: number, col: number): number;
 }
 
 /** Grid shape: value (ix, iz) at iz * nx + ix, node centred at ((ix + ½) dx, (iz + ½) dz) [m]. */
@@ -74,6 +76,7 @@ export interface Layout {
   bubble_columns: ColumnInfo<BubbleColumnName>[];
   wave_columns: ColumnInfo<WaveColumnName>[];
   spray_columns: ColumnInfo<SprayColumnName>[];
+  steam_columns: ColumnInfo<SteamColumnName>[];
 }
 
 export interface PresetInfo {
@@ -120,6 +123,7 @@ export interface Schema {
   bubble_columns: ColumnInfo<BubbleColumnName>[];
   wave_columns: ColumnInfo<WaveColumnName>[];
   spray_columns: ColumnInfo<SprayColumnName>[];
+  steam_columns: ColumnInfo<SteamColumnName>[];
 }
 
 /** A scene the module refused (or a bad parameter), with its message. */
@@ -371,6 +375,11 @@ export class Simulation {
   /** Spray droplets in the air (0 in the paper's model). */
   sprayCount(): number {
     return this.e.boil_sim_spray_count(this.h);
+  }
+
+  /** Steam parcels in the air (0 in the paper's model). */
+  steamCount(): number {
+    return this.e.boil_sim_steam_count(this.h);
   }
 
   /** A wave column's bytes as an exact-length view (element types in layout.wave_columns). */

@@ -36,6 +36,19 @@ export interface SpraySummary {
   maxRadius: number;
 }
 
+export interface SteamSummary {
+  /** Parcels in the air, as the module counts them, and those with mist (visible). */
+  count: number;
+  misty: number;
+  /** Billboards the last render drew. */
+  drawn: number;
+  /** Densest mist [kg/m³]; largest parcel's radius, lowest and highest parcel [m]. */
+  maxMist: number;
+  maxRadius: number;
+  minY: number;
+  maxY: number;
+}
+
 export interface TestHook {
   ready: boolean;
   error: string | null;
@@ -46,6 +59,7 @@ export interface TestHook {
   stats(): ReturnType<App["stats"]> & { launched: number; generated: number; spray: number };
   bubbles(): BubbleSummary;
   spray(): SpraySummary;
+  steam(): SteamSummary;
   setHeat(watts: number): void;
   /** Sets the bubble cap live (as the panel's slider does). */
   setCap(cap: number): void;
@@ -124,6 +138,25 @@ export function installTestHook(app: App, gpu: GpuInfo, schema: Schema, afterRen
         maxRadius = Math.max(maxRadius, r[i]!);
       }
       return { count: app.sim.sprayCount(), read: n, drawn: app.renderer.sprayDrawn, every: app.renderer.sprayEvery, minY, maxY, maxRadius };
+    },
+    steam: () => {
+      const n = app.steam.count();
+      const y = app.steam.f32("y");
+      const mist = app.steam.f32("mist");
+      const r = app.steam.f32("radius");
+      let maxRadius = 0;
+      let misty = 0;
+      let maxMist = 0;
+      let minY = Infinity;
+      let maxY = -Infinity;
+      for (let i = 0; i < n; i++) {
+        if (mist[i]! > 0) misty++;
+        maxRadius = Math.max(maxRadius, r[i]!);
+        maxMist = Math.max(maxMist, mist[i]!);
+        minY = Math.min(minY, y[i]!);
+        maxY = Math.max(maxY, y[i]!);
+      }
+      return { count: app.sim.steamCount(), misty, drawn: app.renderer.steamDrawn, maxMist, maxRadius, minY, maxY };
     },
     setHeat: (watts) => {
       for (const h of app.scene.heat_sources) h.power = watts / app.scene.heat_sources.length;

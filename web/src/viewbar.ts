@@ -1,5 +1,5 @@
 // The view bar: named camera views, a reset, glass walls, and what is drawn
-// in the air (spray), outside the parameter panel (the pot's shape is the scene's: round or box as it runs). Buttons show which view and
+// in the air (spray, steam), outside the parameter panel (the pot's shape is the scene's: round or box as it runs). Buttons show which view and
 // which looks are on; redraw is called after each click (the test page has no
 // animation loop).
 import type { App } from "./app";
@@ -22,6 +22,7 @@ export class ViewBar {
     for (const [name, label, title] of VIEW_BUTTONS) this.add(`view-${name}`, label, title, () => app.goTo(name));
     this.add("glass", "glass walls", "Glass walls instead of steel: see into the water from the side", () => app.setView({ glass: !app.view.glass }));
     this.add("spray", "spray", "The droplets bursting bubbles throw into the air (calibrated model)", () => app.setView({ spray: !app.view.spray }));
+    this.add("steam", "steam", "The mist of the vapour rising from the water (calibrated model)", () => app.setView({ steam: !app.view.steam }));
     app.onChange(() => this.refresh());
     this.refresh();
   }
@@ -46,5 +47,6 @@ export class ViewBar {
     for (const [name] of VIEW_BUTTONS) this.buttons.get(`view-${name}`)?.setAttribute("aria-pressed", String(current === name));
     this.buttons.get("glass")?.setAttribute("aria-pressed", String(v.glass));
     this.buttons.get("spray")?.setAttribute("aria-pressed", String(v.spray));
+    this.buttons.get("steam")?.setAttribute("aria-pressed", String(v.steam));
   }
 }

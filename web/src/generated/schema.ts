@@ -248,3 +248,6 @@ export type WaveColumnName = "x" | "z" | "size" | "tau" | "height" | "width" | "
 
 /** The spray droplets' columns' names. */
 export type SprayColumnName = "x" | "y" | "z" | "vx" | "vy" | "vz" | "radius" | "id";
+
+/** The steam parcels' columns' names. */
+export type SteamColumnName = "x" | "y" | "z" | "vx" | "vy" | "vz" | "radius" | "mist" | "temperature" | "id";

@@ -1,11 +1,11 @@
-// Columns of the core's particles (bubbles, spray droplets) as views sized by
+// Columns of the core's particles (bubbles, spray droplets, steam parcels) as views sized by
 // the live count, not the cap: when the bubble cap is lowered while more
 // bubbles than the new cap still exist, every live bubble stays readable (the
 // core keeps them until they pop). Views are cached by (buffer, pointer) and
 // grow by doubling, so reading allocates only when the count outgrows a view,
 // the storage moves (the spray's does as more droplets are thrown) or the
 // module's memory grows.
-import type { BubbleColumnName, SprayColumnName } from "../generated/schema";
+import type { BubbleColumnName, SprayColumnName, SteamColumnName } from "../generated/schema";
 import type { BoilExports, ColumnInfo } from "../sim";
 
 interface Cached {
@@ -72,6 +72,8 @@ export class ColumnViews<N extends string> {
 export type BubbleColumns = ColumnViews<BubbleColumnName>;
 /** The spray droplets' columns (none in the paper's model). */
 export type SprayColumns = ColumnViews<SprayColumnName>;
+/** The steam parcels' columns (none in the paper's model). */
+export type SteamColumns = ColumnViews<SteamColumnName>;
 
 export function bubbleColumns(e: BoilExports, handle: number, columns: readonly ColumnInfo<BubbleColumnName>[]): BubbleColumns {
   return new ColumnViews(e, handle, columns, { what: "bubble", count: (h) => e.boil_sim_bubble_count(h), column: (h, c) => e.boil_sim_bubble_column(h, c) });
@@ -79,4 +81,8 @@ export function bubbleColumns(e: BoilExports, handle: number, columns: readonly 
 
 export function sprayColumns(e: BoilExports, handle: number, columns: readonly ColumnInfo<SprayColumnName>[]): SprayColumns {
   return new ColumnViews(e, handle, columns, { what: "spray", count: (h) => e.boil_sim_spray_count(h), column: (h, c) => e.boil_sim_spray_column(h, c) });
+}
+
+export function steamColumns(e: BoilExports, handle: number, columns: readonly ColumnInfo<SteamColumnName>[]): SteamColumns {
+  return new ColumnViews(e, handle, columns, { what: "steam", count: (h) => e.boil_sim_steam_count(h), column: (h, c) => e.boil_sim_steam_column(h, c) });
 }

@@ -5,7 +5,7 @@
 // read per pixel either way), the caustics map is smaller, the refraction's
 // bubble search shorter, the reflections show the room but not the pot's
 // walls, bubbles look up what they show without tracing the pot, the stove and the pot's outside use a cheaper material,
-// and every other spray droplet is drawn, without motion streaks. The
+// and every other spray droplet and steam parcel is drawn, the droplets without motion streaks. The
 // water's, bubbles' and pot's inside shading is otherwise the same.
 
 export type Quality = "full" | "fast";
@@ -34,11 +34,13 @@ export interface QualitySettings {
   sprayEvery: number;
   /** Exposure of the spray's motion streaks [s] (0: none). */
   sprayStreak: number;
+  /** Draw every n-th steam parcel (each √n times as wide). */
+  steamEvery: number;
 }
 
 export const SETTINGS: Record<Quality, QualitySettings> = {
-  full: { meshStride: 2, maxPixelRatio: 2, renderScale: 1, samples: 4, causticsSize: 256, causticsStride: 2, causticsTaps: 8, bubbleSteps: 6, pbr: true, mirrorWalls: true, sprayEvery: 1, sprayStreak: 1 / 500 },
-  fast: { meshStride: 4, maxPixelRatio: 1, renderScale: 0.4, samples: 0, causticsSize: 128, causticsStride: 5, causticsTaps: 3, bubbleSteps: 1, pbr: false, mirrorWalls: false, sprayEvery: 2, sprayStreak: 0 },
+  full: { meshStride: 2, maxPixelRatio: 2, renderScale: 1, samples: 4, causticsSize: 256, causticsStride: 2, causticsTaps: 8, bubbleSteps: 6, pbr: true, mirrorWalls: true, sprayEvery: 1, sprayStreak: 1 / 500, steamEvery: 1 },
+  fast: { meshStride: 4, maxPixelRatio: 1, renderScale: 0.4, samples: 0, causticsSize: 128, causticsStride: 5, causticsTaps: 3, bubbleSteps: 1, pbr: false, mirrorWalls: false, sprayEvery: 2, sprayStreak: 0, steamEvery: 2 },
 };
 
 const SOFTWARE_RENDERERS = /swiftshader|llvmpipe|softpipe|software|basic render|lavapipe/i;

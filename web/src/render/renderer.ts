@@ -6,8 +6,9 @@
 //   3. the canvas: the scene pass copied, tone-mapped, depth included; then
 //      the water (tracing the pot, searching the scene pass for bubbles) and,
 //      with glass walls, the glass, each tone-mapping what it draws;
-//   4. what is in the air over the water (calibrated model): the spray,
-//      added, tested against the water's and the scene's depth.
+//   4. what is in the air over the water (calibrated model): the steam,
+//      drawn over, then the spray, added; both tested against the water's
+//      and the scene's depth, neither writing depth.
 // The fast quality gives the canvas fewer pixels than it shows (the browser
 // scales it up), so every pass draws fewer.
 // Only reads the simulation's views; never changes the simulation.
@@ -20,7 +21,7 @@ import skyFragment from "../shaders/sky.frag?raw";
 import type { Simulation } from "../sim";
 import { BubbleInstances } from "./bubbles";
 import { Caustics } from "./caustics";
-import type { BubbleColumns, SprayColumns } from "./columns";
+import type { BubbleColumns, SprayColumns, SteamColumns } from "./columns";
 import { FloorTemperature } from "./floor";
 import { heatRampTexture } from "./heatmap";
 import { type BurnerShape, Pot, rimHeight, WALL } from "./pot";
@@ -29,6 +30,7 @@ import { makeMaterial } from "./shaders";
 import { type Plan, planContains, type PotShape, shapeDefines } from "./shape";
 import { brushedSteelTexture } from "./steel";
 import { SprayDroplets } from "./spray";
+import { SteamParcels } from "./steam";
 import { Stove } from "./stove";
 import { makePotUniforms } from "./uniforms";
 import { placeCamera, VIEWS, type ViewName } from "./views";
@@ -47,15 +49,18 @@ export interface ViewOptions {
   glass: boolean;
   /** The spray droplets are drawn (calibrated model). */
   spray: boolean;
+  /** The steam is drawn (calibrated model). */
+  steam: boolean;
 }
 
-export const DEFAULT_VIEW: ViewOptions = { surface: "fine", paperMode: false, floorColorMap: false, heightScale: 1, glass: false, spray: true };
+export const DEFAULT_VIEW: ViewOptions = { surface: "fine", paperMode: false, floorColorMap: false, heightScale: 1, glass: false, spray: true, steam: true };
 
 /** What the page needs from a simulation to draw it. */
 export interface DrawnScene {
   sim: Simulation;
   columns: BubbleColumns;
   spray: SprayColumns;
+  steam: SteamColumns;
   burners: BurnerShape[];
   tBoil: number;
 }
@@ -66,6 +71,7 @@ interface Meshes {
   floor: FloorTemperature;
   bubbles: BubbleInstances;
   spray: SprayDroplets;
+  steam: SteamParcels;
   water: WaterSurface;
   caustics: Caustics;
 }
@@ -206,6 +212,14 @@ export class ViewRenderer {
         viewport: water.uniforms["viewport"]!,
         defines,
       }),
+      steam: new SteamParcels(d.steam, {
+        every: s.steamEvery,
+        pot: this.pot,
+        sceneDepth: this.sceneTarget.depthTexture!,
+        viewport: water.uniforms["viewport"]!,
+        nearFar: water.uniforms["nearFar"]!,
+        defines,
+      }),
       caustics: new Caustics(d.sim, water, {
         size: s.causticsSize,
         stride: s.causticsStride,
@@ -217,7 +231,10 @@ export class ViewRenderer {
     };
     this.origin.add(stove.group, pot.group, this.m.bubbles.mesh);
     this.waterOrigin.add(water.group, pot.glassGroup);
-    this.airOrigin.add(this.m.spray.mesh);
+    // Steam first: the spray adds its light over it.
+    this.m.steam.mesh.renderOrder = 0;
+    this.m.spray.mesh.renderOrder = 1;
+    this.airOrigin.add(this.m.steam.mesh, this.m.spray.mesh);
     this.origin.position.set(-c.width / 2, 0, -c.length / 2);
     this.waterOrigin.position.copy(this.origin.position);
     this.airOrigin.position.copy(this.origin.position);
@@ -277,6 +294,7 @@ export class ViewRenderer {
     this.m.stove.group.visible = !o.paperMode;
     this.sky.visible = !o.paperMode;
     this.m.spray.mesh.visible = o.spray && !o.paperMode;
+    this.m.steam.mesh.visible = o.steam && !o.paperMode;
   }
 
   /**
@@ -314,6 +332,7 @@ export class ViewRenderer {
     m.water.update();
     m.bubbles.update();
     m.spray.update();
+    m.steam.update();
     m.floor.update();
     m.stove.setTime(this.drawn.sim.stat("time"));
     const r = this.renderer;
@@ -333,7 +352,7 @@ export class ViewRenderer {
     mark?.("copy");
     r.render(this.waterScene, this.camera);
     mark?.("water");
-    if (m.spray.count > 0) r.render(this.airScene, this.camera);
+    if (m.spray.count > 0 || m.steam.count > 0) r.render(this.airScene, this.camera);
     mark?.("air");
   }
 
@@ -345,6 +364,11 @@ export class ViewRenderer {
   /** Spray droplets drawn in the last frame. */
   get sprayDrawn(): number {
     return this.m?.spray.count ?? 0;
+  }
+
+  /** Steam parcels drawn in the last frame. */
+  get steamDrawn(): number {
+    return this.m?.steam.count ?? 0;
   }
 
   /** Every how many droplets one is drawn (the quality's). */
