@@ -8,7 +8,7 @@
 // them itself) and near the water, and is drawn "over" with no depth write.
 #define STEAM_DROPLET 1.0e-6
 #define RHO_WATER 958.0
-#define STEAM_OPACITY 0.6
+#define STEAM_OPACITY 0.45
 uniform sampler2D sceneDepth;
 uniform vec2 viewport;
 uniform vec2 nearFar;
