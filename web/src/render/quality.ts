@@ -39,7 +39,7 @@ export interface QualitySettings {
 }
 
 export const SETTINGS: Record<Quality, QualitySettings> = {
-  full: { meshStride: 2, maxPixelRatio: 2, renderScale: 1, samples: 4, causticsSize: 256, causticsStride: 2, causticsTaps: 8, bubbleSteps: 6, pbr: true, mirrorWalls: true, sprayEvery: 1, sprayStreak: 1 / 500, steamEvery: 1 },
+  full: { meshStride: 2, maxPixelRatio: 2, renderScale: 1, samples: 4, causticsSize: 256, causticsStride: 2, causticsTaps: 8, bubbleSteps: 6, pbr: true, mirrorWalls: true, sprayEvery: 1, sprayStreak: 1 / 700, steamEvery: 1 },
   fast: { meshStride: 4, maxPixelRatio: 1, renderScale: 0.4, samples: 0, causticsSize: 128, causticsStride: 5, causticsTaps: 3, bubbleSteps: 1, pbr: false, mirrorWalls: false, sprayEvery: 2, sprayStreak: 0, steamEvery: 2 },
 };
 

@@ -17,8 +17,8 @@ out vec4 fragColor;
 // Radiance of a droplet, in the output's linear units, before its share of
 // the pixel; and how much brighter than its disc's mean its glints make a
 // droplet look (the lamp's image in a sphere is tiny and very bright).
-#define SPRAY_GAIN 5.0
-#define SPRAY_GLINT 10.0
+#define SPRAY_GAIN 3.0
+#define SPRAY_GLINT 5.0
 
 void main() {
 #ifndef COPY_DEPTH
@@ -34,8 +34,9 @@ void main() {
   // The lamp behind the droplet shines through it (forward scattering); in front, its reflection.
   float behind = max(dot(-toEye, LIGHT_DIR), 0.0);
   float front = max(dot(toEye, LIGHT_DIR), 0.0);
-  float lamp = 0.4 + 1.6 * vShape.z * vShape.z * (0.3 + 0.7 * front) + 3.0 * pow(behind, 8.0);
-  vec3 light = ENV_MEAN * 0.6 + LIGHT_COLOR * lamp;
+  float g2 = vShape.z * vShape.z;
+  float lamp = 0.2 + 3.0 * g2 * g2 * (0.3 + 0.7 * front) + 3.0 * pow(behind, 8.0);
+  vec3 light = ENV_MEAN * 0.3 + LIGHT_COLOR * lamp;
   // The tone curve on the droplet's own light, then its share of the pixel added.
   fragColor = vec4(toScreen(light * SPRAY_GAIN) * min(1.0, SPRAY_GLINT * vWeight * shape), 1.0);
 }
