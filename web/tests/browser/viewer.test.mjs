@@ -34,7 +34,8 @@ test("bubbles appear on the floor, detach and rise", async () => {
 
 test("the water moves where the water is, and nothing else does", async () => {
   const page = await open(FAST);
-  await page.evaluate(() => { window.boil.step(240); window.boil.render(); });
+  // The spray and the steam move in the air over the background: hidden here (air.test.mjs looks at them).
+  await page.evaluate(() => { window.boil.setView({ spray: false, steam: false }); window.boil.step(240); window.boil.render(); });
   const c = await page.evaluate(() => window.boil.container());
   const [cx, cy] = await page.evaluate(([w, h, l]) => window.boil.project(w / 2, h, l / 2), [c.width, c.water_depth, c.length]);
   const water0 = await pixels(page, cx - 40, cy - 25, 80, 50);
