@@ -22,6 +22,33 @@ export interface BubbleSummary {
   drawn: number;
 }
 
+export interface SpraySummary {
+  /** Droplets in the air, as the module counts them. */
+  count: number;
+  /** Droplets in the columns the renderer reads (their views' count). */
+  read: number;
+  /** Sprite instances the last render drew, and every how many droplets one is drawn. */
+  drawn: number;
+  every: number;
+  /** Lowest and highest droplet [m]; largest radius [m]. */
+  minY: number;
+  maxY: number;
+  maxRadius: number;
+}
+
+export interface SteamSummary {
+  /** Parcels in the air, as the module counts them, and those with mist (visible). */
+  count: number;
+  misty: number;
+  /** Billboards the last render drew. */
+  drawn: number;
+  /** Densest mist [kg/m³]; largest parcel's radius, lowest and highest parcel [m]. */
+  maxMist: number;
+  maxRadius: number;
+  minY: number;
+  maxY: number;
+}
+
 export interface TestHook {
   ready: boolean;
   error: string | null;
@@ -29,8 +56,10 @@ export interface TestHook {
   gpu: GpuInfo;
   step(n: number): void;
   render(): void;
-  stats(): ReturnType<App["stats"]> & { launched: number; generated: number };
+  stats(): ReturnType<App["stats"]> & { launched: number; generated: number; spray: number };
   bubbles(): BubbleSummary;
+  spray(): SpraySummary;
+  steam(): SteamSummary;
   setHeat(watts: number): void;
   /** Sets the bubble cap live (as the panel's slider does). */
   setCap(cap: number): void;
@@ -79,7 +108,7 @@ export function installTestHook(app: App, gpu: GpuInfo, schema: Schema, afterRen
       app.step(n);
     },
     render,
-    stats: () => ({ ...app.stats(), waves: app.sim.waveCount(), launched: app.sim.stat("waves_launched"), generated: app.sim.stat("generated_quanta") }),
+    stats: () => ({ ...app.stats(), waves: app.sim.waveCount(), launched: app.sim.stat("waves_launched"), generated: app.sim.stat("generated_quanta"), spray: app.sim.sprayCount() }),
     bubbles: () => {
       const n = app.columns.count();
       const y = app.columns.f32("y");
@@ -95,6 +124,39 @@ export function installTestHook(app: App, gpu: GpuInfo, schema: Schema, afterRen
         maxY = Math.max(maxY, y[i]!);
       }
       return { count: n, attached: n - free, free, meanFreeY: free ? sumY / free : 0, maxY, drawn: app.renderer.bubblesDrawn };
+    },
+    spray: () => {
+      const n = app.spray.count();
+      const y = app.spray.f32("y");
+      const r = app.spray.f32("radius");
+      let minY = Infinity;
+      let maxY = -Infinity;
+      let maxRadius = 0;
+      for (let i = 0; i < n; i++) {
+        minY = Math.min(minY, y[i]!);
+        maxY = Math.max(maxY, y[i]!);
+        maxRadius = Math.max(maxRadius, r[i]!);
+      }
+      return { count: app.sim.sprayCount(), read: n, drawn: app.renderer.sprayDrawn, every: app.renderer.sprayEvery, minY, maxY, maxRadius };
+    },
+    steam: () => {
+      const n = app.steam.count();
+      const y = app.steam.f32("y");
+      const mist = app.steam.f32("mist");
+      const r = app.steam.f32("radius");
+      let maxRadius = 0;
+      let misty = 0;
+      let maxMist = 0;
+      let minY = Infinity;
+      let maxY = -Infinity;
+      for (let i = 0; i < n; i++) {
+        if (mist[i]! > 0) misty++;
+        maxRadius = Math.max(maxRadius, r[i]!);
+        maxMist = Math.max(maxMist, mist[i]!);
+        minY = Math.min(minY, y[i]!);
+        maxY = Math.max(maxY, y[i]!);
+      }
+      return { count: app.sim.steamCount(), misty, drawn: app.renderer.steamDrawn, maxMist, maxRadius, minY, maxY };
     },
     setHeat: (watts) => {
       for (const h of app.scene.heat_sources) h.power = watts / app.scene.heat_sources.length;
