@@ -61,6 +61,8 @@ function wasmSections(e, h) {
   layout.wave_columns.forEach(({ name, type }, col) => out.set(`wave_${name}`, bytesAt(e, e.boil_sim_wave_column(h, col), bytes[type] * nw)));
   const ns = e.boil_sim_spray_count(h);
   layout.spray_columns.forEach(({ name, type }, col) => out.set(`spray_${name}`, bytesAt(e, e.boil_sim_spray_column(h, col), bytes[type] * ns)));
+  const np = e.boil_sim_steam_count(h);
+  layout.steam_columns.forEach(({ name, type }, col) => out.set(`steam_${name}`, bytesAt(e, e.boil_sim_steam_column(h, col), bytes[type] * np)));
   return { out, layout };
 }
 

@@ -103,6 +103,8 @@ export interface SceneJson {
     cavity: number;
     /** Surface each pop renews, in its mouths π r² (calibrated model): the waves there are lost; 0 keeps only viscous damping. [× π r²] Allowed [0, 100], default 1. */
     renewal: number;
+    /** Time the surface is seen over, in steps (calibrated model): 1 averages each step; 0 shows its instant. [steps] Allowed [0, 4], default 1. */
+    shutter: number;
     /** Most spray droplets in the air at once (calibrated model); 0 throws none. [droplets] Allowed [0, 1000000], default 20000. */
     spray: number;
     /** Most steam parcels over the pot at once (calibrated model); 0 sends none up. [parcels] Allowed [0, 100000], default 2000. */
@@ -195,6 +197,7 @@ export type ParamKey =
   | "surface.wave_nodes"
   | "surface.cavity"
   | "surface.renewal"
+  | "surface.shutter"
   | "surface.spray"
   | "surface.steam"
   | "surface.th"
