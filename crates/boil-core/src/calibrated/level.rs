@@ -44,7 +44,7 @@ pub struct Level {
     wet: Vec<bool>,
     /// For each cell, the nearest wet cell (itself when wet): a dry cell
     /// reads its level there, so the level runs flat up to the wall.
-    nearest: Vec<usize>,
+    nearest: Vec<u32>,
     /// Spread weights along an axis, by cell offset (0 … reach).
     kernel: Vec<f64>,
     /// For each cell, the sum of its weights over the wet cells of its row
@@ -72,13 +72,7 @@ impl Level {
         if !wet.iter().any(|&w| w) {
             wet[(CELLS / 2) * CELLS + CELLS / 2] = true;
         }
-        let nearest = (0..CELLS * CELLS)
-            .map(|c| {
-                let (ix, iz) = ((c % CELLS) as isize, (c / CELLS) as isize);
-                let d2 = |w: usize| ((w % CELLS) as isize - ix).pow(2) + ((w / CELLS) as isize - iz).pow(2);
-                (0..CELLS * CELLS).filter(|&w| wet[w]).min_by_key(|&w| (d2(w), w)).unwrap_or(c)
-            })
-            .collect();
+        let nearest = crate::calibrated::liquid::nearest(&wet, CELLS, CELLS);
         let sigma = SPREAD_DEPTHS * depth;
         let reach = ((3.0 * sigma / d[0].min(d[1])).ceil() as usize).clamp(1, CELLS);
         let kernel = (0..=reach)
@@ -142,7 +136,7 @@ impl Level {
                 }
                 let norm = self.norm[0][c];
                 if norm <= 0.0 {
-                    self.spread[self.nearest[c]] += v;
+                    self.spread[self.nearest[c] as usize] += v;
                     continue;
                 }
                 for jx in range(ix) {
@@ -227,7 +221,7 @@ impl Level {
                     continue;
                 }
                 let (jx, fx) = cell(x, cx);
-                let e = |a: usize, b: usize| self.eta[self.nearest[b * n + a]];
+                let e = |a: usize, b: usize| self.eta[self.nearest[b * n + a] as usize];
                 let v = (1.0 - fz) * ((1.0 - fx) * e(jx, jz) + fx * e(jx + 1, jz))
                     + fz * ((1.0 - fx) * e(jx, jz + 1) + fx * e(jx + 1, jz + 1));
                 heights[iz * nx + ix] += v;

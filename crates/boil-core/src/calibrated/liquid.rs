@@ -468,9 +468,10 @@ impl LiquidGrid {
     }
 }
 
-/// For each column of an `nx × nz` mask, the nearest wet column (by centre
-/// distance, the lowest index among equals; itself when wet).
-fn nearest(wet: &[bool], nx: usize, nz: usize) -> Vec<u32> {
+/// For each cell of an `nx × nz` mask (row-major), the nearest wet cell (by
+/// centre distance, the lowest index among equals; itself when wet). Also
+/// the level's grid ([`crate::calibrated::level`]).
+pub(crate) fn nearest(wet: &[bool], nx: usize, nz: usize) -> Vec<u32> {
     let wet_cols: Vec<usize> = (0..wet.len()).filter(|&c| wet[c]).collect();
     (0..nx * nz)
         .map(|c| {

@@ -70,8 +70,7 @@ pub struct Spray {
     sigma_over_rho: f64,
     rho_l: f64,
     seed: u64,
-    /// Droplets thrown and fallen back into the water, and those skipped at
-    /// the cap, over the run.
+    /// Droplets thrown, over the run.
     pub thrown: u64,
     /// Droplets that fell back into the water.
     pub landed: u64,

@@ -102,7 +102,7 @@ pub struct Steam {
     t_room: f64,
     p_room_vapour: f64,
     t_sat: f64,
-    /// Vapour sent up and parcels not sent at the cap, over the run.
+    /// Vapour sent up in parcels, over the run \[kg\].
     pub released: f64,
     /// Parcels not sent because `cap` were in the air.
     pub skipped: u64,
